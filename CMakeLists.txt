@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(CraneLab VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(CRANELAB_CORE_ONLY "Build only the Qt-free core and its tests (used for the sanitizer build)" OFF)
+option(CRANELAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CRANELAB_BENCHMARKS "Build the benchmarks in tests/bench" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(CRANELAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+if(NOT CRANELAB_CORE_ONLY)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
+  set(CMAKE_AUTOMOC ON)
+endif()
+
+enable_testing()
+
+add_subdirectory(core)
+if(NOT CRANELAB_CORE_ONLY)
+  add_subdirectory(hal)
+  add_subdirectory(ui)
+  add_subdirectory(app)
+endif()
+add_subdirectory(tests)

@@ -1,0 +1,21 @@
+# The Qt-free core: dynamics, controllers, simulation, analysis. Eigen and the
+# standard library only.
+add_library(cranelab_core STATIC
+  dynamics/crane_parameters.cpp
+  dynamics/plant_model.cpp
+  dynamics/paper_model.cpp
+  dynamics/lagrange_model.cpp
+  dynamics/friction.cpp
+  dynamics/forward_dynamics.cpp
+  dynamics/actuator.cpp
+  control/gains.cpp
+  control/reduced_dynamics.cpp
+  control/sliding_mode_controller.cpp
+  control/stability.cpp
+  sim/plant.cpp
+  sim/closed_loop_simulation.cpp
+  analysis/metrics.cpp
+)
+target_include_directories(cranelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cranelab_core PUBLIC Eigen3::Eigen)
+set_target_properties(cranelab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

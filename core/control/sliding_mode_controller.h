@@ -1,0 +1,62 @@
+#pragma once
+// SMC (eq. 14) and ISMC (eq. 18) on the reformulated dynamics (eqs. 10-11).
+// The control law (derived in docs/control.md) is the unique u_a giving
+// s' = -K sat(s, eps) on the nominal model:
+//   u_a = A^-1 [ M1^-1 (B1 + G1) + alpha M2^-1 (B2 + G2)
+//                - l1 q_a' - l2 e_a - l3 q_u' - K sat(s, eps) ],
+//   A   = M1^-1 - alpha M2^-1 M21 M11^-1      (SMC: no l2 e_a term).
+// The controller is const; its only state, the integral of e_a, lives in a
+// separate ControllerState that the caller integrates and resets.
+#include "control/gains.h"
+#include "dynamics/plant_model.h"
+
+namespace cranelab {
+
+struct ControllerConfig {
+  ControllerType type = ControllerType::kIsmc;
+  SlidingGains gains = defaultGains(ControllerType::kIsmc);
+  double epsilon = 2.0;  ///< boundary layer of eq. (26); 0 means sgn
+  /// ISMC only: start the integral so that s(0) = 0 (Utkin & Shi's reaching-free form).
+  bool reaching_free = false;
+};
+
+struct ControllerState {
+  Vec2 integral_error = Vec2::Zero();  ///< int_0^t e_a dt, [m s, rad s]
+};
+
+enum class ControlStatus { kOk, kSingularModel, kSingularDecoupling, kNonFinite };
+const char* controlStatusMessage(ControlStatus status);
+
+struct ControlResult {
+  ControlStatus status = ControlStatus::kOk;
+  Vec2 force = Vec2::Zero();    ///< u_a = [F_x (N), F_theta (N m)]
+  Vec2 surface = Vec2::Zero();  ///< s
+  bool ok() const { return status == ControlStatus::kOk; }
+};
+
+class SlidingModeController {
+ public:
+  SlidingModeController(const PlantModel& nominal, const ControllerConfig& config)
+      : nominal_(nominal), config_(config) {}
+
+  /// Control for the state x, set-point q_ad = [x_d, theta_d] and controller state z.
+  ControlResult compute(const CraneState& x, const Vec2& setpoint, const ControllerState& z) const;
+  /// Sliding variable s for the state (eq. 14 or 18).
+  Vec2 surface(const CraneState& x, const Vec2& setpoint, const ControllerState& z) const;
+  /// Controller state at the start of a run: zero, or s(0) = 0 for the reaching-free form.
+  ControllerState initialState(const CraneState& x0, const Vec2& setpoint) const;
+  /// Time derivative of the controller state: d/dt int(e_a) = e_a.
+  static Vec2 stateRate(const CraneState& x, const Vec2& setpoint) {
+    return actuated(x.q) - setpoint;
+  }
+
+  const ControllerConfig& config() const { return config_; }
+  const PlantModel& nominalModel() const { return nominal_; }
+
+ private:
+  bool usesIntegral() const { return config_.type == ControllerType::kIsmc; }
+  const PlantModel& nominal_;
+  ControllerConfig config_;
+};
+
+}  // namespace cranelab

@@ -1,0 +1,37 @@
+#include "dynamics/paper_model.h"
+
+#include <cmath>
+
+namespace cranelab {
+
+Mat4 PaperModel::massMatrix(const Vec4& q) const {
+  const CraneParameters& p = parameters();
+  const double m1 = p.trolley_mass_kg, m2 = p.payload_mass_kg, L = p.cable_length_m;
+  const double x = q[kX], ca = std::cos(q[kAlpha]), cb = std::cos(q[kBeta]);
+  Mat4 M = Mat4::Zero();
+  M(0, 0) = m1 + m2;
+  M(1, 1) = p.jib_inertia_kgm2 + 0.75 * L * L * m2 + (m1 + m2) * x * x -
+            0.25 * L * L * m2 * std::cos(2.0 * q[kAlpha]) -
+            0.5 * L * L * m2 * ca * ca * std::cos(2.0 * q[kBeta]);
+  M(1, 3) = L * m2 * x * ca * cb;  // m24
+  M(2, 0) = L * m2 * ca;           // m31 (m13 is printed as 0)
+  M(2, 2) = p.payload_inertia_kgm2 + L * L * m2;
+  M(3, 1) = L * m2 * x * ca * cb;  // m42
+  M(3, 3) = p.payload_inertia_kgm2 + L * L * m2 * ca * ca;
+  return M;
+}
+
+Vec4 PaperModel::coriolis(const Vec4& q, const Vec4& qd) const {
+  const CraneParameters& p = parameters();
+  const double m1 = p.trolley_mass_kg, m2 = p.payload_mass_kg, L = p.cable_length_m;
+  const double x = q[kX], ca = std::cos(q[kAlpha]), cb = std::cos(q[kBeta]);
+  const double xd = qd[kX], thd = qd[kTheta], ad = qd[kAlpha], bd = qd[kBeta];
+  Vec4 c;
+  c[0] = 0.0;  // b11 holds only friction
+  c[1] = 2.0 * (m1 + m2) * x * xd * thd + 2.0 * L * m2 * x * thd * ad * ca;
+  c[2] = -L * m2 * x * thd * thd * ca - 2.0 * L * L * m2 * thd * bd * ca * ca * cb;
+  c[3] = 2.0 * L * m2 * xd * thd * ca * cb + 2.0 * L * L * m2 * thd * ad * ca * ca * cb;
+  return c;
+}
+
+}  // namespace cranelab

@@ -1,0 +1,46 @@
+#pragma once
+// The simulated crane: a plant model, optional friction and the drives.
+// Used by the closed-loop simulation and by the simulator backend.
+#include <memory>
+
+#include "dynamics/actuator.h"
+#include "dynamics/plant_model.h"
+
+namespace cranelab {
+
+/// What the controller hands to the drives, held constant over one step.
+struct HeldInput {
+  Vec2 force = Vec2::Zero();  ///< ideal mode: applied as is
+  Vec2 duty = Vec2::Zero();   ///< PWM mode: force = a U - b q_a'
+};
+
+struct PlantConfig {
+  ModelKind model = ModelKind::kPaper;
+  bool friction = true;
+  ActuatorMode actuator = ActuatorMode::kIdeal;
+};
+
+class Plant {
+ public:
+  Plant(const PlantConfig& config, const CraneParameters& params);
+
+  /// Generalised force [F_x, F_theta] the drives apply at actuated velocity qd_a.
+  Vec2 appliedForce(const HeldInput& in, const Vec2& qd_a) const;
+  /// q'' at the state under the held input.
+  Vec4 acceleration(const CraneState& x, const HeldInput& in) const;
+  /// Duty and force to hold for a controller demand at the current state.
+  HeldInput holdDemand(const Vec2& demand, const CraneState& x) const;
+  /// Advance the mechanical state by one RK4 step of h seconds.
+  CraneState step(const CraneState& x, const HeldInput& in, double h) const;
+
+  const PlantModel& model() const { return *model_; }
+  const Actuators& actuators() const { return actuators_; }
+  const PlantConfig& config() const { return config_; }
+
+ private:
+  PlantConfig config_;
+  std::unique_ptr<PlantModel> model_;
+  Actuators actuators_;
+};
+
+}  // namespace cranelab

@@ -1,0 +1,1 @@
+# Backends land with issue 3.

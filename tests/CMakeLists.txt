@@ -1,0 +1,10 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_subdirectory(core)
+if(NOT CRANELAB_CORE_ONLY)
+  add_subdirectory(cli)
+endif()
+if(CRANELAB_BENCHMARKS AND NOT CRANELAB_SANITIZE)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,1 @@
+# The GUI lands with issue 4.
