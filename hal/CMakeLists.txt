@@ -1,1 +1,6 @@
-# Backends land with issue 3.
+# Backends of the hardware interface (core/runtime/hardware_interface.h).
+foreach(part protocol sim serial emulator)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
