@@ -19,3 +19,8 @@ add_library(cranelab_core STATIC
 target_include_directories(cranelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cranelab_core PUBLIC Eigen3::Eigen)
 set_target_properties(cranelab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The real-time runtime (control loop, estimator, telemetry, safety): cranelab_runtime.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/runtime/CMakeLists.txt)
+  add_subdirectory(runtime)
+endif()
