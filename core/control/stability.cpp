@@ -84,6 +84,11 @@ std::array<ConditionCheck, 4> eq35(const CraneParameters& p, const SlidingGains&
 
 }  // namespace
 
+Mat8 linearisedSurfaceDynamics(const PlantModel& model, const SlidingGains& gains,
+                               ControllerType type, double x_d_m) {
+  return linearise(model, gains, type == ControllerType::kIsmc, x_d_m);
+}
+
 StabilityReport analyseStability(const PlantModel& model, const SlidingGains& gains,
                                  ControllerType type, double x_d_m) {
   const bool integral = type == ControllerType::kIsmc;

@@ -33,6 +33,12 @@ struct StabilityReport {
   bool hurwitz = false;  ///< the verdict: every eigenvalue strictly in the left half plane
 };
 
+/// Jacobian (eq. 32) of the sliding-surface dynamics at the set-point, in the ISMC state
+/// order [q_u, q_u', int(e_a), e_a]; for SMC the int(e_a) rows/columns are zero.
+Eigen::Matrix<double, 8, 8> linearisedSurfaceDynamics(const PlantModel& model,
+                                                      const SlidingGains& gains,
+                                                      ControllerType type, double x_d_m);
+
 /// Analyse `gains` for `type` on `model` about the set-point x_d (theta_d does not enter).
 StabilityReport analyseStability(const PlantModel& model, const SlidingGains& gains,
                                  ControllerType type, double x_d_m);

@@ -1,5 +1,10 @@
 add_executable(core_tests
   dynamics_test.cpp
+  controller_test.cpp
+  stability_test.cpp
+  simulation_test.cpp
+  metrics_test.cpp
+  reproduction_test.cpp
 )
 target_link_libraries(core_tests PRIVATE cranelab_core GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
