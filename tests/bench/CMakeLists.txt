@@ -1,1 +1,7 @@
+find_package(benchmark REQUIRED)
 
+add_executable(core_bench core_bench.cpp)
+target_link_libraries(core_bench PRIVATE cranelab_core benchmark::benchmark)
+
+# --- runtime bench ---
+# --- end runtime bench ---

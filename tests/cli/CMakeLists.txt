@@ -1,1 +1,8 @@
+add_executable(cli_tests config_test.cpp)
+target_link_libraries(cli_tests PRIVATE cranelab_cli GTest::gtest_main)
+target_compile_definitions(cli_tests PRIVATE CRANELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
+add_test(NAME cli.bad_input_and_exit_codes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.sh $<TARGET_FILE:cranelab>)
+set_tests_properties(cli.bad_input_and_exit_codes PROPERTIES LABELS cli)

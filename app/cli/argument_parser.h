@@ -1,0 +1,45 @@
+#pragma once
+// A small "--flag value" parser for the cranelab subcommands. Each option knows its
+// value form; every error names the flag and the expected form.
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace cranelab::cli {
+
+/// Thrown for bad command-line input; main() turns it into exit status 2.
+struct UsageError {
+  std::string message;
+};
+
+class ArgumentParser {
+ public:
+  /// `apply` converts and stores the value; it throws UsageError naming the expected form.
+  using Apply = std::function<void(const std::string& flag, const std::string& value)>;
+
+  explicit ArgumentParser(std::string command) : command_(std::move(command)) {}
+  void option(std::string flag, std::string value_form, std::string help, Apply apply);
+  void flag(std::string flag, std::string help, std::function<void()> set);
+  /// Parses all arguments; throws UsageError on an unknown flag, a missing value or a bad value.
+  void parse(const std::vector<std::string>& args) const;
+  std::string usage() const;
+
+ private:
+  struct Spec {
+    std::string flag, value_form, help;
+    Apply apply;
+    std::function<void()> set;  ///< for value-less flags
+  };
+  const Spec* find(const std::string& flag) const;
+  std::string command_;
+  std::vector<Spec> specs_;
+};
+
+/// Number in [min, max]; throws UsageError "FLAG expects FORM, got 'TEXT'".
+double parseNumber(const std::string& flag, const std::string& text, double min, double max,
+                   const std::string& form);
+/// One of `choices`; throws UsageError listing them.
+std::string parseChoice(const std::string& flag, const std::string& text,
+                        const std::vector<std::string>& choices);
+
+}  // namespace cranelab::cli

@@ -1,0 +1,41 @@
+#include "cli/command_dispatch.h"
+
+#include "cli/params_command.h"
+#include "cli/simulate_command.h"
+
+#ifndef CRANELAB_VERSION
+#define CRANELAB_VERSION "unknown"
+#endif
+
+namespace cranelab::cli {
+namespace {
+void printHelp(std::ostream& out) {
+  out << "CraneLab " << CRANELAB_VERSION << ": robust sliding-mode control of a laboratory tower crane\n"
+      << "usage: cranelab [command] [options]\n"
+      << "  simulate   headless closed-loop simulation (the paper's study by default)\n"
+      << "  params     write the built-in crane parameter set as JSON\n"
+      << "  --version  print the version\n"
+      << "With no command, cranelab runs the default simulation study.\n"
+      << "'cranelab COMMAND --help' lists a command's options.\n";
+}
+}  // namespace
+
+int dispatch(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  if (args.empty()) return runSimulate({}, out, err);
+  const std::string& command = args[0];
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (command == "simulate") return runSimulate(rest, out, err);
+  if (command == "params") return runParams(rest, out, err);
+  if (command == "--help" || command == "-h" || command == "help") {
+    printHelp(out);
+    return 0;
+  }
+  if (command == "--version") {
+    out << "cranelab " << CRANELAB_VERSION << "\n";
+    return 0;
+  }
+  err << "cranelab: unknown command '" << command << "' (expected simulate, params, --help or --version)\n";
+  return 2;
+}
+
+}  // namespace cranelab::cli

@@ -1,0 +1,48 @@
+#include "cli/simulation_summary.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace cranelab::cli {
+namespace {
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+std::string fmt(const char* format, double v) {
+  if (!std::isfinite(v)) return "n/a";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+void printScenario(std::ostream& out, const SimulationConfig& c) {
+  out << "CraneLab simulate: " << controllerTypeName(c.controller.type) << ", epsilon "
+      << fmt("%g", c.controller.epsilon) << (c.controller.reaching_free ? ", reaching-free" : "")
+      << " | plant " << modelKindName(c.plant.model) << (c.plant.friction ? " with" : " without")
+      << " friction, nominal model " << modelKindName(c.nominal_model) << ", actuator "
+      << (c.plant.actuator == ActuatorMode::kIdeal ? "ideal" : "pwm") << "\n";
+  out << "  move x " << fmt("%.3f", c.initial.q[kX]) << " -> " << fmt("%.3f", c.setpoint[0])
+      << " m, theta " << fmt("%.1f", c.initial.q[kTheta] * kRadToDeg) << " -> "
+      << fmt("%.1f", c.setpoint[1] * kRadToDeg) << " deg, " << fmt("%g", c.duration_s)
+      << " s at dt " << fmt("%g", c.dt_s) << " s (RK4)\n";
+}
+}  // namespace
+
+void printSummary(std::ostream& out, const SimulationConfig& c, const SimulationOutcome& o,
+                  const MoveMetrics& m, const StabilityReport& r) {
+  printScenario(out, c);
+  out << "  outcome: " << (o.completed() ? "completed" : "STOPPED EARLY: " + o.message) << "\n";
+  out << "                    x (m)        theta (deg)\n";
+  out << "  rise 10-90 %   " << fmt("%8.3f s", m.x.rise_time_s) << "   " << fmt("%8.3f s", m.theta.rise_time_s) << "\n";
+  out << "  overshoot      " << fmt("%8.3f %%", m.x.overshoot_percent) << "   " << fmt("%8.3f %%", m.theta.overshoot_percent) << "\n";
+  out << "  steady error   " << fmt("%8.5f m", m.x.steady_state_error) << "   "
+      << fmt("%8.4f deg", m.theta.steady_state_error * kRadToDeg) << "\n";
+  out << "  peak effort    " << fmt("%8.3f N", m.x.peak_effort) << "   " << fmt("%8.3f Nm", m.theta.peak_effort) << "\n";
+  out << "  swing below " << fmt("%.1f", m.swing_threshold_rad * kRadToDeg) << " deg after: alpha "
+      << fmt("%.2f s", m.alpha_settle_time_s) << ", beta " << fmt("%.2f s", m.beta_settle_time_s) << "\n";
+  out << "  stability: eq. 35 " << (r.conditions_pass ? "satisfied" : "VIOLATED")
+      << "; linearised surface dynamics " << (r.hurwitz ? "stable" : "UNSTABLE") << " (max Re "
+      << fmt("%.4f", r.max_real_part) << ")\n";
+}
+
+}  // namespace cranelab::cli

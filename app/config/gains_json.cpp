@@ -1,0 +1,50 @@
+#include "config/gains_json.h"
+
+#include <cmath>
+
+#include <QJsonArray>
+
+#include "config/json_file.h"
+
+namespace cranelab::config {
+namespace {
+const char* const kKeys[] = {"lambda1", "lambda2", "lambda3", "alpha", "K"};
+
+Vec2 pairAt(const QJsonObject& o, const char* key, const std::string& where) {
+  const QJsonValue v = o.value(key);
+  const std::string form = "an array of two numbers >= 0, [x, theta]";
+  if (v.isUndefined()) throw ConfigError{where + ": missing field '" + key + "' (" + form + ")"};
+  const QJsonArray a = v.toArray();
+  if (!v.isArray() || a.size() != 2 || !a[0].isDouble() || !a[1].isDouble())
+    throw ConfigError{where + ": field '" + key + "' must be " + form};
+  const Vec2 out(a[0].toDouble(), a[1].toDouble());
+  if (!out.allFinite() || (out.array() < 0.0).any())
+    throw ConfigError{where + ": field '" + key + "' must be " + form};
+  return out;
+}
+
+Vec2* member(SlidingGains& g, int i) {
+  Vec2* fields[] = {&g.lambda1, &g.lambda2, &g.lambda3, &g.alpha, &g.K};
+  return fields[i];
+}
+}  // namespace
+
+SlidingGains gainsFromJson(const QJsonObject& o, const std::string& where) {
+  rejectUnknownKeys(o, {"lambda1", "lambda2", "lambda3", "alpha", "K", "comment"}, where);
+  SlidingGains g;
+  for (int i = 0; i < 5; ++i) *member(g, i) = pairAt(o, kKeys[i], where);
+  return g;
+}
+
+QJsonObject gainsToJson(const SlidingGains& g) {
+  QJsonObject o;
+  SlidingGains copy = g;
+  for (int i = 0; i < 5; ++i) o[kKeys[i]] = QJsonArray{(*member(copy, i))[0], (*member(copy, i))[1]};
+  return o;
+}
+
+SlidingGains loadGains(const std::string& path) { return gainsFromJson(readJsonObject(path), path); }
+
+void saveGains(const std::string& path, const SlidingGains& g) { writeJsonObject(path, gainsToJson(g)); }
+
+}  // namespace cranelab::config

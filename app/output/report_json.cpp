@@ -1,0 +1,77 @@
+#include "output/report_json.h"
+
+#include <cmath>
+
+#include <QJsonArray>
+
+#include "config/gains_json.h"
+
+namespace cranelab::output {
+namespace {
+QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null); }
+
+QJsonObject axisToJson(const AxisMetrics& a, const char* unit, const char* effort_unit) {
+  QJsonObject o;
+  o["rise_time_s"] = number(a.rise_time_s);
+  o["overshoot_percent"] = number(a.overshoot_percent);
+  o[QString("steady_state_error_") + unit] = number(a.steady_state_error);
+  o[QString("peak_effort_") + effort_unit] = number(a.peak_effort);
+  return o;
+}
+}  // namespace
+
+QJsonObject metricsToJson(const MoveMetrics& m) {
+  QJsonObject o;
+  o["x"] = axisToJson(m.x, "m", "N");
+  o["theta"] = axisToJson(m.theta, "rad", "Nm");
+  o["alpha_settle_time_s"] = number(m.alpha_settle_time_s);
+  o["beta_settle_time_s"] = number(m.beta_settle_time_s);
+  o["swing_threshold_rad"] = m.swing_threshold_rad;
+  return o;
+}
+
+QJsonObject stabilityToJson(const StabilityReport& r) {
+  QJsonArray conditions, eigenvalues;
+  for (const ConditionCheck& c : r.conditions)
+    conditions.append(QJsonObject{{"condition", c.description}, {"lhs", c.lhs}, {"rhs", c.rhs}, {"pass", c.pass}});
+  for (int i = 0; i < r.dimension; ++i)
+    eigenvalues.append(QJsonArray{number(r.eigenvalues[i].real()), number(r.eigenvalues[i].imag())});
+  QJsonObject o;
+  o["verdict"] = r.hurwitz ? "stable" : "unstable";
+  o["hurwitz"] = r.hurwitz;
+  o["max_real_part"] = number(r.max_real_part);
+  o["eq35_pass"] = r.conditions_pass;
+  o["eq35"] = conditions;
+  o["eigenvalues_re_im"] = eigenvalues;
+  return o;
+}
+
+QJsonObject scenarioToJson(const SimulationConfig& c) {
+  QJsonObject o;
+  o["controller"] = QString::fromUtf8(controllerTypeName(c.controller.type).data());
+  o["epsilon"] = c.controller.epsilon;
+  o["reaching_free"] = c.controller.reaching_free;
+  o["gains"] = config::gainsToJson(c.controller.gains);
+  o["plant"] = QString::fromUtf8(modelKindName(c.plant.model).data());
+  o["model"] = QString::fromUtf8(modelKindName(c.nominal_model).data());
+  o["friction"] = c.plant.friction;
+  o["actuator"] = c.plant.actuator == ActuatorMode::kIdeal ? "ideal" : "pwm";
+  o["x0_m"] = c.initial.q[kX];
+  o["theta0_rad"] = c.initial.q[kTheta];
+  o["xd_m"] = c.setpoint[0];
+  o["thetad_rad"] = c.setpoint[1];
+  o["duration_s"] = c.duration_s;
+  o["dt_s"] = c.dt_s;
+  return o;
+}
+
+QJsonObject outcomeToJson(const SimulationOutcome& o) {
+  static const char* const kReasons[] = {"completed", "non_finite_state", "swing_limit", "control_error"};
+  return {{"completed", o.completed()},
+          {"stop", kReasons[static_cast<int>(o.reason)]},
+          {"message", QString::fromStdString(o.message)},
+          {"t_end_s", o.t_end_s},
+          {"steps", static_cast<double>(o.steps)}};
+}
+
+}  // namespace cranelab::output

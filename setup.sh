@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# CraneLab set-up on Debian 12: installs the Debian packages the project needs,
+# builds, then either starts the program or runs the whole test suite.
+#   ./setup.sh run [cranelab arguments...]   install, build, start cranelab
+#   ./setup.sh test                          install, build, run every test (ctest),
+#                                            then the core tests under ASan/UBSan
+set -euo pipefail
+cd "$(dirname "$0")"
+
+PACKAGES=(cmake g++ make ccache pkg-config libeigen3-dev
+  qt6-base-dev qt6-charts-dev qt6-serialport-dev libqt6opengl6-dev libopenscenegraph-dev
+  libgtest-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri imagemagick socat)
+JOBS=$(nproc)
+
+as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
+
+install_packages() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ ${#missing[@]} -eq 0 ]; then
+    echo "setup: all ${#PACKAGES[@]} Debian packages present"
+    return
+  fi
+  echo "setup: installing ${missing[*]}"
+  as_root apt-get update
+  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${PACKAGES[@]}"
+}
+
+build() {  # build DIR [cmake options...]
+  local dir=$1
+  shift
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@"
+  cmake --build "$dir" -j "$JOBS"
+}
+
+case "${1:-}" in
+  run)
+    shift
+    install_packages
+    build build
+    exec ./build/app/cranelab "$@"
+    ;;
+  test)
+    install_packages
+    build build
+    ctest --test-dir build --output-on-failure -j "$JOBS"
+    # The Qt-free core and runtime once more under AddressSanitizer and UBSan.
+    build build-asan -DCRANELAB_CORE_ONLY=ON -DCRANELAB_SANITIZE=ON -DCRANELAB_BENCHMARKS=OFF
+    ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+      ctest --test-dir build-asan --output-on-failure -j "$JOBS"
+    ;;
+  *)
+    echo "usage: ./setup.sh run [cranelab arguments...] | ./setup.sh test" >&2
+    exit 2
+    ;;
+esac
