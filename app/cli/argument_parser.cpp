@@ -30,15 +30,17 @@ void ArgumentParser::parse(const std::vector<std::string>& args) const {
       flag = flag.substr(0, flag.find('='));
     }
     const Spec* spec = find(flag);
-    if (!spec) throw UsageError{"unknown option '" + flag + "' for '" + command_ + "' (see --help)"};
+    if (!spec)
+      throw UsageError{"unknown option '" + flag + "' for '" + command_ + "' (see --help)"};
     if (spec->set) {
       if (inline_value) throw UsageError{flag + " takes no value"};
       spec->set();
       continue;
     }
     if (!inline_value) {
-      if (i + 1 >= args.size()) 
-        throw UsageError{flag + " expects a value " + spec->value_form + " (" + spec->help + "), got nothing"};
+      if (i + 1 >= args.size())
+        throw UsageError{flag + " expects a value " + spec->value_form + " (" + spec->help +
+                         "), got nothing"};
       value = args[++i];
     }
     spec->apply(flag, value);
@@ -61,7 +63,8 @@ double parseNumber(const std::string& flag, const std::string& text, double min,
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   const bool numeric = !text.empty() && end && *end == '\0' && errno == 0 && std::isfinite(v);
-  if (!numeric || v < min || v > max) throw UsageError{flag + " expects " + form + ", got '" + text + "'"};
+  if (!numeric || v < min || v > max)
+    throw UsageError{flag + " expects " + form + ", got '" + text + "'"};
   return v;
 }
 

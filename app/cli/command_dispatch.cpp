@@ -10,7 +10,8 @@
 namespace cranelab::cli {
 namespace {
 void printHelp(std::ostream& out) {
-  out << "CraneLab " << CRANELAB_VERSION << ": robust sliding-mode control of a laboratory tower crane\n"
+  out << "CraneLab " << CRANELAB_VERSION
+      << ": robust sliding-mode control of a laboratory tower crane\n"
       << "usage: cranelab [command] [options]\n"
       << "  simulate   headless closed-loop simulation (the paper's study by default)\n"
       << "  params     write the built-in crane parameter set as JSON\n"
@@ -34,7 +35,8 @@ int dispatch(const std::vector<std::string>& args, std::ostream& out, std::ostre
     out << "cranelab " << CRANELAB_VERSION << "\n";
     return 0;
   }
-  err << "cranelab: unknown command '" << command << "' (expected simulate, params, --help or --version)\n";
+  err << "cranelab: unknown command '" << command
+      << "' (expected simulate, params, --help or --version)\n";
   return 2;
 }
 

@@ -29,12 +29,17 @@ ArgumentParser makeParser(SimulateOptions& o, Pending& p) {
   SimulationConfig& c = o.sim;
   ArgumentParser ap("simulate");
   auto choice = [](std::vector<std::string> choices, auto store) {
-    return [choices, store](const std::string& f, const std::string& v) { store(parseChoice(f, v, choices)); };
+    return [choices, store](const std::string& f, const std::string& v) {
+      store(parseChoice(f, v, choices));
+    };
   };
   auto number = [](double lo, double hi, std::string form, double scale, double* target) {
-    return [=](const std::string& f, const std::string& v) { *target = scale * parseNumber(f, v, lo, hi, form); };
+    return [=](const std::string& f, const std::string& v) {
+      *target = scale * parseNumber(f, v, lo, hi, form);
+    };
   };
-  ap.option("--controller", "smc|ismc", "controller (default ismc)", choice({"smc", "ismc"}, [&](const std::string& v) {
+  ap.option("--controller", "smc|ismc", "controller (default ismc)",
+            choice({"smc", "ismc"}, [&](const std::string& v) {
               parseControllerType(v, &c.controller.type);
               p.controller_given = true;
             }));
@@ -45,13 +50,16 @@ ArgumentParser makeParser(SimulateOptions& o, Pending& p) {
   ap.option("--params", "FILE.json", "crane parameter set (default: built-in Table 1/2 values)",
             [&](const std::string&, const std::string& v) { p.params_path = v; });
   ap.option("--plant", "paper|lagrange", "plant model (default paper)",
-            choice({"paper", "lagrange"}, [&](const std::string& v) { parseModelKind(v, &c.plant.model); }));
+            choice({"paper", "lagrange"},
+                   [&](const std::string& v) { parseModelKind(v, &c.plant.model); }));
   ap.option("--model", "paper|lagrange", "controller's nominal model (default paper)",
-            choice({"paper", "lagrange"}, [&](const std::string& v) { parseModelKind(v, &c.nominal_model); }));
+            choice({"paper", "lagrange"},
+                   [&](const std::string& v) { parseModelKind(v, &c.nominal_model); }));
   ap.option("--friction", "on|off", "friction in the plant (default on)",
             choice({"on", "off"}, [&](const std::string& v) { c.plant.friction = v == "on"; }));
   ap.option("--actuator", "ideal|pwm", "drive model (default ideal)",
-            choice({"ideal", "pwm"}, [&](const std::string& v) { parseActuatorMode(v, &c.plant.actuator); }));
+            choice({"ideal", "pwm"},
+                   [&](const std::string& v) { parseActuatorMode(v, &c.plant.actuator); }));
   ap.option("--x0", "M", "initial trolley position in m, [0, 1] (default 0)",
             number(0, 1, "metres in [0, 1]", 1.0, &c.initial.q[kX]));
   ap.option("--theta0", "DEG", "initial jib angle in degrees, [-360, 360] (default 0)",
@@ -88,8 +96,8 @@ SimulateOptions parseSimulateOptions(const std::vector<std::string>& args) {
   Pending p;
   makeParser(o, p).parse(args);
   if (!p.params_path.empty()) o.sim.params = config::loadParameters(p.params_path);
-  o.sim.controller.gains = p.gains_path.empty() ? defaultGains(o.sim.controller.type)
-                                                : config::loadGains(p.gains_path);
+  o.sim.controller.gains =
+      p.gains_path.empty() ? defaultGains(o.sim.controller.type) : config::loadGains(p.gains_path);
   rejectInconsistent(o.sim);
   return o;
 }
@@ -129,18 +137,22 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
     samples.push_back(s);
     if (csv) csv->write(s);
   });
-  if (csv && !csv->close()) err << "cranelab simulate: --out: writing '" << opt.out_csv << "' failed\n";
+  if (csv && !csv->close())
+    err << "cranelab simulate: --out: writing '" << opt.out_csv << "' failed\n";
 
-  const MoveMetrics metrics = computeMetrics(samples, actuated(opt.sim.initial.q), opt.sim.setpoint);
-  const StabilityReport stability = analyseStability(sim.controller().nominalModel(), opt.sim.controller.gains,
-                                                     opt.sim.controller.type, opt.sim.setpoint[0]);
+  const MoveMetrics metrics =
+      computeMetrics(samples, actuated(opt.sim.initial.q), opt.sim.setpoint);
+  const StabilityReport stability =
+      analyseStability(sim.controller().nominalModel(), opt.sim.controller.gains,
+                       opt.sim.controller.type, opt.sim.setpoint[0]);
   printSummary(out, opt.sim, outcome, metrics, stability);
   if (!opt.metrics_json.empty()) {
     try {
-      config::writeJsonObject(opt.metrics_json, QJsonObject{{"scenario", output::scenarioToJson(opt.sim)},
-                                                             {"outcome", output::outcomeToJson(outcome)},
-                                                             {"metrics", output::metricsToJson(metrics)},
-                                                             {"stability", output::stabilityToJson(stability)}});
+      config::writeJsonObject(opt.metrics_json,
+                              QJsonObject{{"scenario", output::scenarioToJson(opt.sim)},
+                                          {"outcome", output::outcomeToJson(outcome)},
+                                          {"metrics", output::metricsToJson(metrics)},
+                                          {"stability", output::stabilityToJson(stability)}});
     } catch (const config::ConfigError& e) {
       err << "cranelab simulate: --metrics: " << e.message << "\n";
       return 2;

@@ -33,13 +33,17 @@ void printSummary(std::ostream& out, const SimulationConfig& c, const Simulation
   printScenario(out, c);
   out << "  outcome: " << (o.completed() ? "completed" : "STOPPED EARLY: " + o.message) << "\n";
   out << "                    x (m)        theta (deg)\n";
-  out << "  rise 10-90 %   " << fmt("%8.3f s", m.x.rise_time_s) << "   " << fmt("%8.3f s", m.theta.rise_time_s) << "\n";
-  out << "  overshoot      " << fmt("%8.3f %%", m.x.overshoot_percent) << "   " << fmt("%8.3f %%", m.theta.overshoot_percent) << "\n";
+  out << "  rise 10-90 %   " << fmt("%8.3f s", m.x.rise_time_s) << "   "
+      << fmt("%8.3f s", m.theta.rise_time_s) << "\n";
+  out << "  overshoot      " << fmt("%8.3f %%", m.x.overshoot_percent) << "   "
+      << fmt("%8.3f %%", m.theta.overshoot_percent) << "\n";
   out << "  steady error   " << fmt("%8.5f m", m.x.steady_state_error) << "   "
       << fmt("%8.4f deg", m.theta.steady_state_error * kRadToDeg) << "\n";
-  out << "  peak effort    " << fmt("%8.3f N", m.x.peak_effort) << "   " << fmt("%8.3f Nm", m.theta.peak_effort) << "\n";
+  out << "  peak effort    " << fmt("%8.3f N", m.x.peak_effort) << "   "
+      << fmt("%8.3f Nm", m.theta.peak_effort) << "\n";
   out << "  swing below " << fmt("%.1f", m.swing_threshold_rad * kRadToDeg) << " deg after: alpha "
-      << fmt("%.2f s", m.alpha_settle_time_s) << ", beta " << fmt("%.2f s", m.beta_settle_time_s) << "\n";
+      << fmt("%.2f s", m.alpha_settle_time_s) << ", beta " << fmt("%.2f s", m.beta_settle_time_s)
+      << "\n";
   out << "  stability: eq. 35 " << (r.conditions_pass ? "satisfied" : "VIOLATED")
       << "; linearised surface dynamics " << (r.hurwitz ? "stable" : "UNSTABLE") << " (max Re "
       << fmt("%.4f", r.max_real_part) << ")\n";

@@ -39,12 +39,17 @@ SlidingGains gainsFromJson(const QJsonObject& o, const std::string& where) {
 QJsonObject gainsToJson(const SlidingGains& g) {
   QJsonObject o;
   SlidingGains copy = g;
-  for (int i = 0; i < 5; ++i) o[kKeys[i]] = QJsonArray{(*member(copy, i))[0], (*member(copy, i))[1]};
+  for (int i = 0; i < 5; ++i)
+    o[kKeys[i]] = QJsonArray{(*member(copy, i))[0], (*member(copy, i))[1]};
   return o;
 }
 
-SlidingGains loadGains(const std::string& path) { return gainsFromJson(readJsonObject(path), path); }
+SlidingGains loadGains(const std::string& path) {
+  return gainsFromJson(readJsonObject(path), path);
+}
 
-void saveGains(const std::string& path, const SlidingGains& g) { writeJsonObject(path, gainsToJson(g)); }
+void saveGains(const std::string& path, const SlidingGains& g) {
+  writeJsonObject(path, gainsToJson(g));
+}
 
 }  // namespace cranelab::config

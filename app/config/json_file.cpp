@@ -26,12 +26,14 @@ void writeJsonObject(const std::string& path, const QJsonObject& object) {
   if (!file.open(QIODevice::WriteOnly))
     throw ConfigError{path + ": cannot write (" + file.errorString().toStdString() + ")"};
   file.write(QJsonDocument(object).toJson(QJsonDocument::Indented));
-  if (!file.commit()) throw ConfigError{path + ": cannot write (" + file.errorString().toStdString() + ")"};
+  if (!file.commit())
+    throw ConfigError{path + ": cannot write (" + file.errorString().toStdString() + ")"};
 }
 
 double requireNumber(const QJsonObject& o, const QString& key, const std::string& where) {
   const QJsonValue v = o.value(key);
-  if (v.isUndefined()) throw ConfigError{where + ": missing field '" + key.toStdString() + "' (a number)"};
+  if (v.isUndefined())
+    throw ConfigError{where + ": missing field '" + key.toStdString() + "' (a number)"};
   if (!v.isDouble() || !std::isfinite(v.toDouble()))
     throw ConfigError{where + ": field '" + key.toStdString() + "' must be a finite number"};
   return v.toDouble();

@@ -43,9 +43,11 @@ QStringList knownKeys() {
   return keys;
 }
 
-MotorParameters motorFromJson(const QJsonObject& parent, const char* key, const std::string& where) {
+MotorParameters motorFromJson(const QJsonObject& parent, const char* key,
+                              const std::string& where) {
   if (!parent.value(key).isObject())
-    throw ConfigError{where + ": missing field '" + key + "' (an object with the motor's constants)"};
+    throw ConfigError{where + ": missing field '" + key +
+                      "' (an object with the motor's constants)"};
   const QJsonObject o = parent.value(key).toObject();
   const std::string inner = where + ": " + key;
   QStringList known{"comment"};

@@ -8,7 +8,9 @@
 
 namespace cranelab::output {
 namespace {
-QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null); }
+QJsonValue number(double v) {
+  return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null);
+}
 
 QJsonObject axisToJson(const AxisMetrics& a, const char* unit, const char* effort_unit) {
   QJsonObject o;
@@ -33,9 +35,11 @@ QJsonObject metricsToJson(const MoveMetrics& m) {
 QJsonObject stabilityToJson(const StabilityReport& r) {
   QJsonArray conditions, eigenvalues;
   for (const ConditionCheck& c : r.conditions)
-    conditions.append(QJsonObject{{"condition", c.description}, {"lhs", c.lhs}, {"rhs", c.rhs}, {"pass", c.pass}});
+    conditions.append(QJsonObject{
+        {"condition", c.description}, {"lhs", c.lhs}, {"rhs", c.rhs}, {"pass", c.pass}});
   for (int i = 0; i < r.dimension; ++i)
-    eigenvalues.append(QJsonArray{number(r.eigenvalues[i].real()), number(r.eigenvalues[i].imag())});
+    eigenvalues.append(
+        QJsonArray{number(r.eigenvalues[i].real()), number(r.eigenvalues[i].imag())});
   QJsonObject o;
   o["verdict"] = r.hurwitz ? "stable" : "unstable";
   o["hurwitz"] = r.hurwitz;
@@ -66,7 +70,8 @@ QJsonObject scenarioToJson(const SimulationConfig& c) {
 }
 
 QJsonObject outcomeToJson(const SimulationOutcome& o) {
-  static const char* const kReasons[] = {"completed", "non_finite_state", "swing_limit", "control_error"};
+  static const char* const kReasons[] = {"completed", "non_finite_state", "swing_limit",
+                                         "control_error"};
   return {{"completed", o.completed()},
           {"stop", kReasons[static_cast<int>(o.reason)]},
           {"message", QString::fromStdString(o.message)},

@@ -13,7 +13,9 @@ TrajectoryCsv::TrajectoryCsv(const std::string& path) : file_(std::fopen(path.c_
   failed_ = std::fprintf(file_, "%s\n", header()) < 0;
 }
 
-TrajectoryCsv::~TrajectoryCsv() { close(); }
+TrajectoryCsv::~TrajectoryCsv() {
+  close();
+}
 
 void TrajectoryCsv::write(const Sample& s) {
   const int n = std::fprintf(

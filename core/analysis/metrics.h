@@ -8,10 +8,10 @@
 namespace cranelab {
 
 struct AxisMetrics {
-  double rise_time_s = 0.0;     ///< 10 % -> 90 % of the move; NaN if 90 % is never reached
-  double overshoot_percent = 0.0;  ///< beyond the target, as % of the move (0 if none)
+  double rise_time_s = 0.0;         ///< 10 % -> 90 % of the move; NaN if 90 % is never reached
+  double overshoot_percent = 0.0;   ///< beyond the target, as % of the move (0 if none)
   double steady_state_error = 0.0;  ///< mean |e| over the last second (m or rad)
-  double peak_effort = 0.0;     ///< max |F| (N or N m)
+  double peak_effort = 0.0;         ///< max |F| (N or N m)
 };
 
 struct MoveMetrics {

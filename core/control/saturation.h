@@ -12,6 +12,8 @@ inline double sat(double s, double epsilon) {
   return std::clamp(s / epsilon, -1.0, 1.0);
 }
 
-inline Vec2 sat(const Vec2& s, double epsilon) { return {sat(s[0], epsilon), sat(s[1], epsilon)}; }
+inline Vec2 sat(const Vec2& s, double epsilon) {
+  return {sat(s[0], epsilon), sat(s[1], epsilon)};
+}
 
 }  // namespace cranelab

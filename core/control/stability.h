@@ -18,7 +18,8 @@
 namespace cranelab {
 
 struct ConditionCheck {
-  const char* description;  ///< the inequality as printed, e.g. "L^2 l11 m2 + Ba + l11 J2 > l31 L m2"
+  const char*
+      description;  ///< the inequality as printed, e.g. "L^2 l11 m2 + Ba + l11 J2 > l31 L m2"
   double lhs = 0.0;
   double rhs = 0.0;
   bool pass = false;

@@ -18,7 +18,8 @@ bool parseActuatorMode(std::string_view text, ActuatorMode* out) {
 
 DriveConstants driveConstants(const MotorParameters& m) {
   const double r = m.pulley_radius_m;
-  const double rk = m.efficiency * m.gear_ratio * m.torque_constant_Nm_per_A / m.armature_resistance_ohm;
+  const double rk =
+      m.efficiency * m.gear_ratio * m.torque_constant_Nm_per_A / m.armature_resistance_ohm;
   return {rk * m.amplifier_gain / r, rk * m.gear_ratio * m.torque_constant_Nm_per_A / (r * r)};
 }
 

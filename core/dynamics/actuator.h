@@ -15,8 +15,8 @@ enum class ActuatorMode {
 bool parseActuatorMode(std::string_view text, ActuatorMode* out);
 
 struct DriveConstants {
-  double force_per_duty = 0.0;   ///< a: N (or N m) per unit duty
-  double back_emf_damping = 0.0; ///< b: N s/m (or N m s/rad)
+  double force_per_duty = 0.0;    ///< a: N (or N m) per unit duty
+  double back_emf_damping = 0.0;  ///< b: N s/m (or N m s/rad)
 };
 
 DriveConstants driveConstants(const MotorParameters& m);

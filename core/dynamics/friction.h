@@ -7,7 +7,9 @@
 namespace cranelab {
 
 /// Sign with sgn(0) = 0.
-inline double sgn(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
+inline double sgn(double v) {
+  return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0);
+}
 
 Vec4 frictionForces(const CraneParameters& p, const Vec4& qd);
 

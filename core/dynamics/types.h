@@ -14,9 +14,13 @@ using Mat4 = Eigen::Matrix<double, 4, 4>;
 enum Coord : int { kX = 0, kTheta = 1, kAlpha = 2, kBeta = 3 };
 
 /// Actuated part q_a = [x, theta] of a 4-vector.
-inline Vec2 actuated(const Vec4& v) { return v.head<2>(); }
+inline Vec2 actuated(const Vec4& v) {
+  return v.head<2>();
+}
 /// Unactuated part q_u = [alpha, beta] of a 4-vector.
-inline Vec2 unactuated(const Vec4& v) { return v.tail<2>(); }
+inline Vec2 unactuated(const Vec4& v) {
+  return v.tail<2>();
+}
 
 /// Mechanical state of the crane: positions and velocities, SI units and radians.
 struct CraneState {

@@ -25,21 +25,21 @@ struct HwResult {
 
 /// Bits of SensorFrame::flags.
 enum SensorFlag : std::uint32_t {
-  kLimitXMin = 1u << 0,      ///< trolley at its inner limit switch
-  kLimitXMax = 1u << 1,      ///< trolley at its outer limit switch
-  kLimitThetaMin = 1u << 2,  ///< jib at its lower rotation limit switch
-  kLimitThetaMax = 1u << 3,  ///< jib at its upper rotation limit switch
-  kDeviceFault = 1u << 4,    ///< the device reports a fault (amplifier, watchdog, ...)
-  kDeviceWatchdog = 1u << 5, ///< the device's command watchdog has zeroed the PWM
+  kLimitXMin = 1u << 0,       ///< trolley at its inner limit switch
+  kLimitXMax = 1u << 1,       ///< trolley at its outer limit switch
+  kLimitThetaMin = 1u << 2,   ///< jib at its lower rotation limit switch
+  kLimitThetaMax = 1u << 3,   ///< jib at its upper rotation limit switch
+  kDeviceFault = 1u << 4,     ///< the device reports a fault (amplifier, watchdog, ...)
+  kDeviceWatchdog = 1u << 5,  ///< the device's command watchdog has zeroed the PWM
 };
 
 /// What one read() yields. The real crane measures positions only.
 struct SensorFrame {
-  Vec4 q = Vec4::Zero();          ///< encoder positions [x m, theta rad, alpha rad, beta rad]
-  std::uint32_t flags = 0;        ///< SensorFlag bits
+  Vec4 q = Vec4::Zero();    ///< encoder positions [x m, theta rad, alpha rad, beta rad]
+  std::uint32_t flags = 0;  ///< SensorFlag bits
   std::uint64_t device_time_us = 0;
   std::uint32_t sequence = 0;
-  bool fresh = false;             ///< false when no new frame arrived since the last read
+  bool fresh = false;  ///< false when no new frame arrived since the last read
 };
 
 /// What one write() sends: PWM duties, each in [-1, 1] (the loop saturates).

@@ -59,14 +59,15 @@ SimulationOutcome ClosedLoopSimulation::run(const std::function<void(const Sampl
     out.steps = k;
     if (std::string problem = stateProblem(x); !problem.empty()) {
       out.reason = x.q.allFinite() && x.qd.allFinite() ? StopReason::kSwingLimit
-                                                        : StopReason::kNonFiniteState;
+                                                       : StopReason::kNonFiniteState;
       out.message = problem + " at t = " + std::to_string(t) + " s";
       return out;
     }
     const ControlResult u = controller_.compute(x, config_.setpoint, z);
     if (!u.ok()) {
       out.reason = StopReason::kControlError;
-      out.message = std::string(controlStatusMessage(u.status)) + " at t = " + std::to_string(t) + " s";
+      out.message =
+          std::string(controlStatusMessage(u.status)) + " at t = " + std::to_string(t) + " s";
       return out;
     }
     const HeldInput in = plant_.holdDemand(u.force, x);

@@ -12,7 +12,8 @@ namespace {
 void BM_StabilityAnalysisIsmc(benchmark::State& state) {
   const auto model = makePlantModel(ModelKind::kPaper, CraneParameters{});
   const SlidingGains g = defaultGains(ControllerType::kIsmc);
-  for (auto _ : state) benchmark::DoNotOptimize(analyseStability(*model, g, ControllerType::kIsmc, 0.3));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(analyseStability(*model, g, ControllerType::kIsmc, 0.3));
 }
 BENCHMARK(BM_StabilityAnalysisIsmc);
 

@@ -3,8 +3,8 @@
 #include <fstream>
 #include <sstream>
 
-#include <QTemporaryDir>
 #include <gtest/gtest.h>
+#include <QTemporaryDir>
 
 #include "cli/argument_parser.h"
 #include "cli/simulate_command.h"
@@ -16,7 +16,9 @@
 namespace cranelab {
 namespace {
 
-std::string resource(const std::string& rel) { return std::string(CRANELAB_SOURCE_DIR) + "/resources/" + rel; }
+std::string resource(const std::string& rel) {
+  return std::string(CRANELAB_SOURCE_DIR) + "/resources/" + rel;
+}
 
 void expectGainsEqual(const SlidingGains& a, const SlidingGains& b) {
   EXPECT_EQ(a.lambda1, b.lambda1);
@@ -27,8 +29,10 @@ void expectGainsEqual(const SlidingGains& a, const SlidingGains& b) {
 }
 
 TEST(GainsJson, ShippedFilesHoldTheBuiltInDefaults) {
-  expectGainsEqual(config::loadGains(resource("gains/ismc-default.json")), defaultGains(ControllerType::kIsmc));
-  expectGainsEqual(config::loadGains(resource("gains/smc-default.json")), defaultGains(ControllerType::kSmc));
+  expectGainsEqual(config::loadGains(resource("gains/ismc-default.json")),
+                   defaultGains(ControllerType::kIsmc));
+  expectGainsEqual(config::loadGains(resource("gains/smc-default.json")),
+                   defaultGains(ControllerType::kSmc));
 }
 
 TEST(GainsJson, RoundTripsThroughAFile) {
@@ -57,20 +61,24 @@ std::string errorOf(const std::string& json) {
 }
 
 TEST(GainsJson, BadFilesAreRejectedNamingTheField) {
-  EXPECT_NE(errorOf(R"({"lambda1":[1,1],"lambda2":[1,1],"lambda3":[1,1],"alpha":[0,0]})").find("missing field 'K'"),
+  EXPECT_NE(errorOf(R"({"lambda1":[1,1],"lambda2":[1,1],"lambda3":[1,1],"alpha":[0,0]})")
+                .find("missing field 'K'"),
             std::string::npos);
-  EXPECT_NE(errorOf(R"({"lambda1":[1,"a"],"lambda2":[1,1],"lambda3":[1,1],"alpha":[0,0],"K":[1,1]})")
-                .find("field 'lambda1' must be an array of two numbers"),
-            std::string::npos);
-  EXPECT_NE(errorOf(R"({"lambda1":[1,1],"lambda2":[1,1],"lambda3":[1,1],"alpha":[0,0],"K":[1,1],"Kp":1})")
-                .find("unknown field 'Kp'"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf(R"({"lambda1":[1,"a"],"lambda2":[1,1],"lambda3":[1,1],"alpha":[0,0],"K":[1,1]})")
+          .find("field 'lambda1' must be an array of two numbers"),
+      std::string::npos);
+  EXPECT_NE(
+      errorOf(R"({"lambda1":[1,1],"lambda2":[1,1],"lambda3":[1,1],"alpha":[0,0],"K":[1,1],"Kp":1})")
+          .find("unknown field 'Kp'"),
+      std::string::npos);
   EXPECT_NE(errorOf("not json").find("not valid JSON"), std::string::npos);
 }
 
 TEST(ParametersJson, ShippedFileHoldsTheBuiltInParameters) {
   const CraneParameters loaded = config::loadParameters(resource("params/inteco-tower-crane.json"));
-  const QJsonObject a = config::parametersToJson(loaded), b = config::parametersToJson(CraneParameters{});
+  const QJsonObject a = config::parametersToJson(loaded),
+                    b = config::parametersToJson(CraneParameters{});
   EXPECT_EQ(a, b);
 }
 
@@ -109,8 +117,8 @@ TEST(SimulateOptions, DefaultsAreThePapersStudy) {
 }
 
 TEST(SimulateOptions, ControllerChoiceSelectsItsShippedGainsAndDegreesBecomeRadians) {
-  const cli::SimulateOptions o =
-      cli::parseSimulateOptions({"--controller", "smc", "--thetad=90", "--theta0", "-45", "--epsilon", "0"});
+  const cli::SimulateOptions o = cli::parseSimulateOptions(
+      {"--controller", "smc", "--thetad=90", "--theta0", "-45", "--epsilon", "0"});
   expectGainsEqual(o.sim.controller.gains, defaultGains(ControllerType::kSmc));
   EXPECT_DOUBLE_EQ(o.sim.setpoint[1], M_PI / 2);
   EXPECT_DOUBLE_EQ(o.sim.initial.q[kTheta], -M_PI / 4);
@@ -133,7 +141,9 @@ TEST(TrajectoryCsv, HeaderAndOneRowPerSample) {
   std::string header, row;
   std::getline(in, header);
   std::getline(in, row);
-  EXPECT_EQ(header, "t,x,theta,alpha,beta,x_dot,theta_dot,alpha_dot,beta_dot,F_x,F_theta,U_x,U_theta,s_1,s_2");
+  EXPECT_EQ(
+      header,
+      "t,x,theta,alpha,beta,x_dot,theta_dot,alpha_dot,beta_dot,F_x,F_theta,U_x,U_theta,s_1,s_2");
   EXPECT_EQ(row, "0.001000,0.1,0.2,0.3,0.4,0,0,0,0,5,-6,0,0,0,0");
 }
 

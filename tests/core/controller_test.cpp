@@ -25,8 +25,8 @@ TEST(Saturation, LinearInsideTheBoundaryLayerAndSignOutside) {
 }
 
 CraneState randomState(std::mt19937& rng) {
-  std::uniform_real_distribution<double> pos(0.05, 0.5), ang(-30 * kDeg, 30 * kDeg),
-      th(-2.0, 2.0), vel(-1.0, 1.0);
+  std::uniform_real_distribution<double> pos(0.05, 0.5), ang(-30 * kDeg, 30 * kDeg), th(-2.0, 2.0),
+      vel(-1.0, 1.0);
   CraneState s;
   s.q << pos(rng), th(rng), ang(rng), ang(rng);
   s.qd << vel(rng), vel(rng), vel(rng), vel(rng);
@@ -59,7 +59,8 @@ TEST(SlidingModeController, ReachingLawHoldsOnTheNominalModel) {
           ASSERT_TRUE(u.ok());
           const Vec4 qdd = forwardDynamics(*model, x.q, x.qd, u.force, false);
           const Vec2 expected = -cfg.gains.K.cwiseProduct(sat(u.surface, eps));
-          const Vec2 actual = surfaceRate(cfg.gains, type == ControllerType::kIsmc, x, qdd, setpoint);
+          const Vec2 actual =
+              surfaceRate(cfg.gains, type == ControllerType::kIsmc, x, qdd, setpoint);
           EXPECT_LT((actual - expected).norm(), 1e-9 * (1.0 + u.force.norm()))
               << modelKindName(kind) << " " << controllerTypeName(type) << " eps " << eps;
         }
@@ -81,8 +82,10 @@ TEST(SlidingModeController, SurfaceFollowsEquations14And18) {
   ControllerState z;
   z.integral_error = {10, 20};
   const Vec2 sp(0.3, 0.5);
-  const Vec2 s_ismc = SlidingModeController(*model, {ControllerType::kIsmc, g, 1, false}).surface(x, sp, z);
-  const Vec2 s_smc = SlidingModeController(*model, {ControllerType::kSmc, g, 1, false}).surface(x, sp, z);
+  const Vec2 s_ismc =
+      SlidingModeController(*model, {ControllerType::kIsmc, g, 1, false}).surface(x, sp, z);
+  const Vec2 s_smc =
+      SlidingModeController(*model, {ControllerType::kSmc, g, 1, false}).surface(x, sp, z);
   EXPECT_NEAR(s_smc[0], 0.5 + 1 * 0.1 + 0.1 * 0.7 + 5 * 0.01, 1e-14);
   EXPECT_NEAR(s_smc[1], 0.6 + 2 * 0.5 + 0.2 * 0.8 + 6 * 0.02, 1e-14);
   EXPECT_NEAR(s_ismc[0] - s_smc[0], 3 * 10, 1e-12);  // SMC ignores lambda2

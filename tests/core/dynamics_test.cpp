@@ -2,8 +2,8 @@
 #include <cmath>
 #include <random>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "dynamics/actuator.h"
 #include "dynamics/forward_dynamics.h"
@@ -61,10 +61,10 @@ TEST(LagrangeModel, ReproducesTheAppendixTermsItShares) {
   for (int n = 0; n < 100; ++n) {
     const Vec4 q = randomState(rng).q;
     const Mat4 Ml = lagrange.massMatrix(q), Mp = paper.massMatrix(q);
-    EXPECT_NEAR(Ml(0, 0), Mp(0, 0), 1e-14);  // m11
-    EXPECT_NEAR(Ml(2, 0), Mp(2, 0), 1e-14);  // m31
-    EXPECT_NEAR(Ml(2, 2), Mp(2, 2), 1e-14);  // m33
-    EXPECT_NEAR(Ml(3, 3), Mp(3, 3), 1e-14);  // m44
+    EXPECT_NEAR(Ml(0, 0), Mp(0, 0), 1e-14);                             // m11
+    EXPECT_NEAR(Ml(2, 0), Mp(2, 0), 1e-14);                             // m31
+    EXPECT_NEAR(Ml(2, 2), Mp(2, 2), 1e-14);                             // m33
+    EXPECT_NEAR(Ml(3, 3), Mp(3, 3), 1e-14);                             // m44
     EXPECT_LT((lagrange.gravity(q) - paper.gravity(q)).norm(), 1e-14);  // g1, g2
   }
 }
@@ -169,7 +169,8 @@ TEST(Actuators, DriveConstantsFollowEquationsTwoAndThree) {
   const Actuators a(p);
   // eq. (2): a = eta Kg km G / (R r), b = eta Kg^2 km^2 / (R r^2)
   EXPECT_NEAR(a.x().force_per_duty, 0.36 * 76.84 * 0.032 * 15 / (25 * 0.0375), 1e-12);
-  EXPECT_NEAR(a.x().back_emf_damping, 0.36 * 76.84 * 76.84 * 0.032 * 0.032 / (25 * 0.0375 * 0.0375), 1e-12);
+  EXPECT_NEAR(a.x().back_emf_damping, 0.36 * 76.84 * 76.84 * 0.032 * 0.032 / (25 * 0.0375 * 0.0375),
+              1e-12);
   EXPECT_NEAR(a.theta().force_per_duty, 0.24 * 275 * 0.0195 * 12 / 0.5, 1e-12);
   EXPECT_NEAR(a.theta().back_emf_damping, 0.24 * 275 * 275 * 0.0195 * 0.0195 / 0.5, 1e-12);
 }

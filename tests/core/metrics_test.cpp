@@ -35,7 +35,8 @@ TEST(Metrics, RampGivesRiseTimeOfEightyPercentOfItsLength) {
 
 TEST(Metrics, OvershootAndSteadyStateErrorOfAnOffsetResponse) {
   // Rises to 1.2 at t = 5 s, then settles at 1.05: 20 % overshoot, 0.05 error.
-  const auto s = trajectory([](double t) { return t < 5 ? 1.2 * t / 5 : 1.05 + 0.15 * std::exp(-(t - 5)); }, 30.0);
+  const auto s = trajectory(
+      [](double t) { return t < 5 ? 1.2 * t / 5 : 1.05 + 0.15 * std::exp(-(t - 5)); }, 30.0);
   const MoveMetrics m = computeMetrics(s, Vec2(0, 0), Vec2(1, 2));
   EXPECT_NEAR(m.x.overshoot_percent, 20.0, 1e-6);
   EXPECT_NEAR(m.x.steady_state_error, 0.05, 1e-6);

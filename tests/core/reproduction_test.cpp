@@ -19,7 +19,7 @@ struct StudyRun {
 };
 
 StudyRun simulate(ControllerType type, double epsilon, ModelKind plant = ModelKind::kPaper,
-             ModelKind nominal = ModelKind::kPaper) {
+                  ModelKind nominal = ModelKind::kPaper) {
   SimulationConfig c;
   c.controller.type = type;
   c.controller.gains = defaultGains(type);

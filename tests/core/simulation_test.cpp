@@ -45,9 +45,10 @@ TEST(ClosedLoopSimulation, IntegralStateIsTheIntegralOfTheTrackingError) {
       integral += 0.5 * c.dt_s *
                   ((actuated(s[k].x.q) - c.setpoint) + (actuated(s[k - 1].x.q) - c.setpoint));
     }
-    const Vec2 surface = actuated(s[k].x.qd) + g.lambda1.cwiseProduct(actuated(s[k].x.q) - c.setpoint) +
-                         g.lambda2.cwiseProduct(integral) + g.alpha.cwiseProduct(unactuated(s[k].x.qd)) +
-                         g.lambda3.cwiseProduct(unactuated(s[k].x.q));
+    const Vec2 surface =
+        actuated(s[k].x.qd) + g.lambda1.cwiseProduct(actuated(s[k].x.q) - c.setpoint) +
+        g.lambda2.cwiseProduct(integral) + g.alpha.cwiseProduct(unactuated(s[k].x.qd)) +
+        g.lambda3.cwiseProduct(unactuated(s[k].x.q));
     EXPECT_LT((surface - s[k].surface).norm(), 1e-5) << "t = " << s[k].t;
   }
 }

@@ -60,14 +60,18 @@ TEST(Stability, NumericLinearisationMatchesThePapersEntries) {
   const double dt = J2 + L * L * m2 - L * xd * k.alpha[1] * m2;
   // Row 2 (alpha'') and row 3 (beta''); columns [qu, qu', int e, e].
   EXPECT_NEAR(A(2, 0), -(L * m2 * (g0 + k.lambda1[0] * k.lambda3[0])) / dx, 1e-5);
-  EXPECT_NEAR(A(2, 2),
-              -(p.viscous_alpha_Nms_per_rad - L * k.lambda3[0] * m2 + L * k.alpha[0] * k.lambda1[0] * m2) / dx,
-              1e-5);
+  EXPECT_NEAR(
+      A(2, 2),
+      -(p.viscous_alpha_Nms_per_rad - L * k.lambda3[0] * m2 + L * k.alpha[0] * k.lambda1[0] * m2) /
+          dx,
+      1e-5);
   EXPECT_NEAR(A(2, 4), -(L * k.lambda1[0] * k.lambda2[0] * m2) / dx, 1e-5);
   EXPECT_NEAR(A(2, 6), L * m2 * (-k.lambda1[0] * k.lambda1[0] + k.lambda2[0]) / dx, 1e-5);
   EXPECT_NEAR(A(3, 1), -(L * m2 * (g0 + xd * k.lambda1[1] * k.lambda3[1])) / dt, 1e-5);
   EXPECT_NEAR(A(3, 3),
-              -(p.viscous_beta_Nms_per_rad - L * xd * k.lambda3[1] * m2 + L * xd * k.alpha[1] * k.lambda1[1] * m2) / dt,
+              -(p.viscous_beta_Nms_per_rad - L * xd * k.lambda3[1] * m2 +
+                L * xd * k.alpha[1] * k.lambda1[1] * m2) /
+                  dt,
               1e-5);
   EXPECT_NEAR(A(3, 5), -(L * k.lambda1[1] * k.lambda2[1] * m2 * xd) / dt, 1e-5);
   EXPECT_NEAR(A(3, 7), L * m2 * xd * (-k.lambda1[1] * k.lambda1[1] + k.lambda2[1]) / dt, 1e-5);
