@@ -71,7 +71,7 @@ CraneParameters parametersFromJson(const QJsonObject& o, const std::string& wher
   for (const ScalarField& f : kScalars) p.*f.member = requireNumber(o, f.key, where);
   p.motor_x = motorFromJson(o, "motor_x", where);
   p.motor_theta = motorFromJson(o, "motor_theta", where);
-  if (const char* problem = validateParameters(p); *problem)
+  if (const std::string problem = validateParameters(p); !problem.empty())
     throw ConfigError{where + ": " + problem};
   return p;
 }

@@ -2,6 +2,7 @@
 // Physical parameters of the laboratory tower crane (paper, Tables 1 and 2).
 // Table 2 is garbled in the paper; the values and the decisions behind them are
 // recorded in docs/model.md. Units are part of every name.
+#include <string>
 
 namespace cranelab {
 
@@ -35,6 +36,6 @@ struct CraneParameters {
 
 /// Returns an empty string when every parameter is physically meaningful,
 /// otherwise the name of the first offending field and the expected form.
-const char* validateParameters(const CraneParameters& p);
+std::string validateParameters(const CraneParameters& p);
 
 }  // namespace cranelab

@@ -76,38 +76,32 @@ double energyAboveRest(const LagrangeModel& m, const CraneState& s) {
          p.payload_mass_kg * p.gravity_m_per_s2 * p.cable_length_m;
 }
 
-TEST(LagrangeModel, ConservesEnergyWithoutFrictionAndInput) {
+/// Largest relative change of the (Lagrange) energy over 10 s of free motion of `model`,
+/// from a 20/-15 deg swing with trolley and jib moving, without friction and input.
+double worstEnergyDrift(ModelKind model) {
   const CraneParameters params;
-  Plant plant({ModelKind::kLagrange, false, ActuatorMode::kIdeal}, params);
-  const auto& model = static_cast<const LagrangeModel&>(plant.model());
-  CraneState s;
-  s.q << 0.3, 0.0, 20 * kDeg, -15 * kDeg;
-  s.qd << 0.2, 0.5, 0.3, -0.4;
-  const double e0 = energyAboveRest(model, s);
-  double worst = 0.0;
-  for (int k = 0; k < 10000; ++k) {
-    s = plant.step(s, {}, 1e-3);
-    worst = std::max(worst, std::abs(energyAboveRest(model, s) - e0) / e0);
-  }
-  EXPECT_LT(worst, 1e-6);
-}
-
-TEST(PaperModel, DoesNotConserveEnergy) {
-  // docs/model.md: the Appendix's asymmetric M and reduced Coriolis terms are not
-  // the equations of motion of any Lagrangian; the same motion drifts visibly.
-  const CraneParameters params;
-  Plant paper({ModelKind::kPaper, false, ActuatorMode::kIdeal}, params);
-  LagrangeModel reference{params};
+  Plant plant({model, false, ActuatorMode::kIdeal}, params);
+  const LagrangeModel reference{params};
   CraneState s;
   s.q << 0.3, 0.0, 20 * kDeg, -15 * kDeg;
   s.qd << 0.2, 0.5, 0.3, -0.4;
   const double e0 = energyAboveRest(reference, s);
   double worst = 0.0;
   for (int k = 0; k < 10000; ++k) {
-    s = paper.step(s, {}, 1e-3);
+    s = plant.step(s, {}, 1e-3);
     worst = std::max(worst, std::abs(energyAboveRest(reference, s) - e0) / e0);
   }
-  EXPECT_GT(worst, 1e-3);
+  return worst;
+}
+
+TEST(LagrangeModel, ConservesEnergyWithoutFrictionAndInput) {
+  EXPECT_LT(worstEnergyDrift(ModelKind::kLagrange), 1e-6);
+}
+
+TEST(PaperModel, DoesNotConserveEnergy) {
+  // docs/model.md: the Appendix's asymmetric M and reduced Coriolis terms are not
+  // the equations of motion of any Lagrangian; the same motion drifts visibly.
+  EXPECT_GT(worstEnergyDrift(ModelKind::kPaper), 1e-3);
 }
 
 /// Period of a small alpha swing from the zero crossings of alpha.

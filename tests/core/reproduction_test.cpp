@@ -18,14 +18,15 @@ struct StudyRun {
   MoveMetrics metrics;
 };
 
-StudyRun simulate(ControllerType type, double epsilon, ModelKind plant = ModelKind::kPaper,
-                  ModelKind nominal = ModelKind::kPaper) {
+StudyRun simulate(ControllerType type, double epsilon, ModelKind model = ModelKind::kPaper,
+                  double K_x = NAN) {
   SimulationConfig c;
   c.controller.type = type;
   c.controller.gains = defaultGains(type);
   c.controller.epsilon = epsilon;
-  c.plant.model = plant;
-  c.nominal_model = nominal;
+  c.plant.model = model;
+  c.nominal_model = model;
+  if (!std::isnan(K_x)) c.controller.gains.K[0] = K_x;
   std::vector<Sample> s;
   ClosedLoopSimulation sim(c);
   StudyRun r;
@@ -104,16 +105,7 @@ TEST(Reproduction, SwingsSettleUnderBothControllers) {
 // 0.157, so the shipped K_x = 0.0425 (tuned on the paper model) leaves a dead band of a few
 // mm; K_x = 0.06 > 0.157 * 0.36 removes it (docs/reproduction.md).
 StudyRun simulateLagrange(double K_x) {
-  SimulationConfig c;
-  c.plant.model = ModelKind::kLagrange;
-  c.nominal_model = ModelKind::kLagrange;
-  c.controller.gains.K[0] = K_x;
-  std::vector<Sample> s;
-  ClosedLoopSimulation sim(c);
-  StudyRun r;
-  r.outcome = sim.run([&](const Sample& k) { s.push_back(k); });
-  r.metrics = computeMetrics(s, actuated(c.initial.q), c.setpoint);
-  return r;
+  return simulate(ControllerType::kIsmc, 2.0, ModelKind::kLagrange, K_x);
 }
 
 TEST(Reproduction, OnTheLagrangeModelIsmcNeedsKAboveItsCoulombLevel) {
