@@ -1,6 +1,30 @@
 # The operator GUI (Qt Widgets). Sub-libraries own their folders.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets Charts)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets Charts SerialPort)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/view3d/CMakeLists.txt)
   add_subdirectory(view3d)  # cranelab_ui_view3d: the OpenSceneGraph crane view
 endif()
+
+add_library(cranelab_ui STATIC
+  main_window.cpp
+  ui_settings.cpp
+  panels/connection_panel.cpp
+  panels/metrics_panel.cpp
+  panels/run_controls.cpp
+  panels/simulator_panel.cpp
+  plots/live_plot_panel.cpp
+  plots/min_max_decimator.cpp
+  plots/qt_charts_time_plot.cpp
+  plots/signal_history.cpp
+  plots/time_plot.h
+  session/move_tracker.cpp
+  session/runtime_link.h
+  tuning/gain_knob.cpp
+  tuning/stability_indicator.cpp
+  tuning/tuning_panel.cpp
+)
+target_include_directories(cranelab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cranelab_ui
+  PUBLIC cranelab_runtime Qt6::Widgets
+  PRIVATE cranelab_ui_view3d Qt6::Charts Qt6::SerialPort)
+target_compile_definitions(cranelab_ui PRIVATE CRANELAB_VERSION="${PROJECT_VERSION}")

@@ -1,6 +1,7 @@
 #include "cli/command_dispatch.h"
 
 #include "cli/params_command.h"
+#include "cli/run_command.h"
 #include "cli/simulate_command.h"
 
 #ifndef CRANELAB_VERSION
@@ -13,20 +14,23 @@ void printHelp(std::ostream& out) {
   out << "CraneLab " << CRANELAB_VERSION
       << ": robust sliding-mode control of a laboratory tower crane\n"
       << "usage: cranelab [command] [options]\n"
+      << "  gui        the operator GUI on the built-in simulator (the default)\n"
       << "  simulate   headless closed-loop simulation (the paper's study by default)\n"
+      << "  run        the real-time loop, headless, on the simulator or a serial device\n"
       << "  params     write the built-in crane parameter set as JSON\n"
       << "  --version  print the version\n"
-      << "With no command, cranelab runs the default simulation study.\n"
+      << "With no command, cranelab opens the GUI.\n"
       << "'cranelab COMMAND --help' lists a command's options.\n";
 }
 }  // namespace
 
 int dispatch(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  if (args.empty()) return runSimulate({}, out, err);
+  if (args.empty()) return runSimulate({}, out, err);  // main() opens the GUI before this
   const std::string& command = args[0];
   const std::vector<std::string> rest(args.begin() + 1, args.end());
   if (command == "simulate") return runSimulate(rest, out, err);
   if (command == "params") return runParams(rest, out, err);
+  if (command == "run") return runRealTime(rest, out, err);
   if (command == "--help" || command == "-h" || command == "help") {
     printHelp(out);
     return 0;
@@ -36,7 +40,7 @@ int dispatch(const std::vector<std::string>& args, std::ostream& out, std::ostre
     return 0;
   }
   err << "cranelab: unknown command '" << command
-      << "' (expected simulate, params, --help or --version)\n";
+      << "' (expected gui, simulate, run, params, --help or --version)\n";
   return 2;
 }
 

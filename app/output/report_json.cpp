@@ -79,4 +79,20 @@ QJsonObject outcomeToJson(const SimulationOutcome& o) {
           {"steps", static_cast<double>(o.steps)}};
 }
 
+QJsonObject runtimeParametersToJson(const RuntimeParameters& p) {
+  const SafetyLimits& l = p.limits;
+  return {{"controller", QString::fromUtf8(controllerTypeName(p.controller.type).data())},
+          {"epsilon", p.controller.epsilon},
+          {"reaching_free", p.controller.reaching_free},
+          {"gains", config::gainsToJson(p.controller.gains)},
+          {"xd_m", p.setpoint[0]},
+          {"thetad_rad", p.setpoint[1]},
+          {"limits", QJsonObject{{"x_min_m", l.x_min_m},
+                                 {"x_max_m", l.x_max_m},
+                                 {"theta_min_rad", l.theta_min_rad},
+                                 {"theta_max_rad", l.theta_max_rad},
+                                 {"swing_limit_rad", l.swing_limit_rad},
+                                 {"sensor_timeout_s", l.sensor_timeout_s}}}};
+}
+
 }  // namespace cranelab::output

@@ -6,6 +6,7 @@
 
 #include "analysis/metrics.h"
 #include "control/stability.h"
+#include "runtime/parameter_exchange.h"
 
 namespace cranelab::output {
 
@@ -13,5 +14,7 @@ QJsonObject metricsToJson(const MoveMetrics& m);
 QJsonObject stabilityToJson(const StabilityReport& r);
 QJsonObject scenarioToJson(const SimulationConfig& c);
 QJsonObject outcomeToJson(const SimulationOutcome& o);
+/// Controller, gains, epsilon, set-points and safety limits of the real-time loop.
+QJsonObject runtimeParametersToJson(const RuntimeParameters& p);
 
 }  // namespace cranelab::output

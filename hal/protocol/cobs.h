@@ -11,7 +11,9 @@
 namespace cranelab::protocol {
 
 /// Upper bound of the encoded size of n input bytes (the delimiter not included).
-constexpr std::size_t cobsMaxEncodedSize(std::size_t n) { return n + n / 254 + 1; }
+constexpr std::size_t cobsMaxEncodedSize(std::size_t n) {
+  return n + n / 254 + 1;
+}
 
 /// Encodes `in` into `out`, which must hold cobsMaxEncodedSize(in.size()) bytes.
 /// Writes no delimiter. Returns the number of bytes written, or nullopt when

@@ -1,0 +1,13 @@
+#pragma once
+// `cranelab run`: the real-time loop, headless, against the simulator or a serial device.
+// Exit status: 0 done, 2 bad arguments, 4 the run ended in a fault (reason on stderr).
+// SIGINT and SIGTERM stop it safely (duty ramped to zero, drives off).
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace cranelab::cli {
+
+int runRealTime(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+}  // namespace cranelab::cli

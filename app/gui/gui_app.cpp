@@ -1,0 +1,109 @@
+#include "gui/gui_app.h"
+
+#include <iostream>
+
+#include <QApplication>
+#include <QScreen>
+#include <QTimer>
+
+#include "cli/argument_parser.h"
+#include "config/gains_json.h"
+#include "config/json_file.h"
+#include "main_window.h"
+#include "session/runtime_session.h"
+#include "tuning/tuning_panel.h"
+#include "view3d/crane_view_3d.h"
+
+#ifndef CRANELAB_VERSION
+#define CRANELAB_VERSION "unknown"
+#endif
+
+namespace cranelab::gui {
+namespace {
+struct GuiOptions {
+  std::string screenshot;
+  double quit_after_s = 0;
+  double move_after_s = -1;  ///< press Move after this long (demo / screenshot)
+  bool no_settings = false;
+};
+
+ui::PresetIo presetIo() {
+  ui::PresetIo io;
+  io.load = [](const QString& path, SlidingGains* out, QString* error) {
+    try {
+      *out = config::loadGains(path.toStdString());
+      return true;
+    } catch (const config::ConfigError& e) {
+      *error = QString::fromStdString(e.message);
+      return false;
+    }
+  };
+  io.save = [](const QString& path, const SlidingGains& g, QString* error) {
+    try {
+      config::saveGains(path.toStdString(), g);
+      return true;
+    } catch (const config::ConfigError& e) {
+      *error = QString::fromStdString(e.message);
+      return false;
+    }
+  };
+  return io;
+}
+
+GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
+  GuiOptions o;
+  cli::ArgumentParser ap("gui");
+  ap.option("--screenshot", "FILE.png", "save a screenshot of the window before quitting",
+            [&](const std::string&, const std::string& v) { o.screenshot = v; });
+  ap.option("--quit-after", "S", "quit after S seconds (0 = never)", [&](const std::string& f, const std::string& v) {
+    o.quit_after_s = cli::parseNumber(f, v, 0, 86400, "seconds in [0, 86400]");
+  });
+  ap.option("--move-after", "S", "press Move after S seconds", [&](const std::string& f, const std::string& v) {
+    o.move_after_s = cli::parseNumber(f, v, 0, 86400, "seconds in [0, 86400]");
+  });
+  ap.flag("--no-settings", "neither restore nor save the window's settings", [&] { o.no_settings = true; });
+  ap.parse(args);
+  return o;
+}
+}  // namespace
+
+int runGui(int argc, char** argv, const std::vector<std::string>& args) {
+  GuiOptions o;
+  try {
+    o = parseGuiOptions(args);
+  } catch (const cli::UsageError& e) {
+    std::cerr << "cranelab gui: " << e.message << "\n";
+    return 2;
+  }
+  ui::CraneView3D::installDefaultSurfaceFormat();  // before QApplication: OSG needs a compatibility profile
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("CraneLab");
+  QApplication::setApplicationName("CraneLab");
+  QApplication::setApplicationVersion(CRANELAB_VERSION);
+
+  app::SessionConfig config;
+  config.version = CRANELAB_VERSION;
+  app::RuntimeSession session(config);
+  ui::MainWindowOptions options;
+  options.restore_settings = !o.no_settings;
+  ui::MainWindow window(session, presetIo(), options);
+  window.show();
+
+  if (o.move_after_s >= 0)
+    QTimer::singleShot(static_cast<int>(o.move_after_s * 1000), &window,
+                       [&] { window.tuningPanel()->requestMove(); });
+  if (o.quit_after_s > 0) {
+    QTimer::singleShot(static_cast<int>(o.quit_after_s * 1000), &window, [&] {
+      if (!o.screenshot.empty()) {
+        const QImage shot = window.grab().toImage();
+        if (!shot.save(QString::fromStdString(o.screenshot))) std::cerr << "cannot write " << o.screenshot << "\n";
+      }
+      std::cout << "plots " << window.plotFps() << " fps, gui thread " << 100 * window.guiCpuFraction()
+                << " % of a core\n";
+      window.close();
+    });
+  }
+  return app.exec();
+}
+
+}  // namespace cranelab::gui

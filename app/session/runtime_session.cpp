@@ -1,0 +1,198 @@
+#include "session/runtime_session.h"
+
+#include <chrono>
+#include <thread>
+
+#include <QJsonArray>
+
+#include "config/parameters_json.h"
+#include "output/report_json.h"
+#include "serial/serial_backend.h"
+#include "sim/simulator_backend.h"
+
+namespace cranelab::app {
+namespace {
+/// Encoder noise for the "sensor noise" switch: a few counts of the default encoders.
+constexpr double kNoiseX_m = 2e-5, kNoiseTheta_rad = 2e-4, kNoiseSwing_rad = 6e-4;
+/// A recording ends this many samples (1 ms each) after the run ended.
+constexpr long kRecordingTailSamples = 1000;
+
+SimulatorConfig simulatorConfig(const SessionConfig& c, const ui::SimulatorOptions& o, const CraneState& initial) {
+  SimulatorConfig s;
+  s.params = c.params;
+  s.friction = o.friction;
+  s.payload_mass_scale = o.payload_mass_scale;
+  s.initial = initial;
+  if (o.sensor_noise) s.sensors.noise_stddev = Vec4(kNoiseX_m, kNoiseTheta_rad, kNoiseSwing_rad, kNoiseSwing_rad);
+  return s;
+}
+
+QJsonObject simulatorOptionsJson(const ui::SimulatorOptions& o) {
+  return {{"friction", o.friction}, {"payload_mass_scale", o.payload_mass_scale}, {"sensor_noise", o.sensor_noise}};
+}
+}  // namespace
+
+RuntimeSession::RuntimeSession(SessionConfig config)
+    : config_(std::move(config)),
+      folder_(config_.recording_folder.empty() ? recording::defaultRecordingFolder() : config_.recording_folder) {}
+
+RuntimeSession::~RuntimeSession() { disconnect(); }
+
+std::string RuntimeSession::backendName() const { return backend_ ? backend_->name() : std::string(); }
+
+bool RuntimeSession::launch(std::unique_ptr<HardwareInterface> backend, std::string* error) {
+  backend_ = std::move(backend);
+  LoopConfig loop_config = config_.loop;
+  loop_config.nominal_params = config_.params;
+  loop_ = std::make_unique<ControlLoop>(*backend_, loop_config, parameters_);
+  const HwResult r = loop_->launch();
+  if (r.ok()) return true;
+  if (error) *error = r.reason.empty() ? "the backend could not be configured" : r.reason;
+  loop_.reset();
+  backend_.reset();
+  simulator_ = nullptr;
+  return false;
+}
+
+bool RuntimeSession::connectSimulator(const ui::SimulatorOptions& options, std::string* error) {
+  disconnect();
+  simulator_options_ = options;
+  auto sim = std::make_unique<SimulatorBackend>(simulatorConfig(config_, options, config_.simulator_initial));
+  simulator_ = sim.get();
+  return launch(std::move(sim), error);
+}
+
+bool RuntimeSession::connectSerial(const std::string& path, std::string* error) {
+  disconnect();
+  SerialBackendConfig c;
+  c.port = path;
+  return launch(std::make_unique<SerialBackend>(c), error);
+}
+
+void RuntimeSession::disconnect() {
+  if (!loop_) return;
+  const LoopState state = loop_->status().state;
+  if (state == LoopState::kRunning || state == LoopState::kStopping) {
+    // A gentle stop first: the duty ramps to zero, then the drives go off.
+    loop_->stop();
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::duration<double>(config_.loop.stop_ramp_s + 0.3);
+    while (std::chrono::steady_clock::now() < deadline) {
+      const LoopState s = loop_->status().state;
+      if (s != LoopState::kRunning && s != LoopState::kStopping) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
+  loop_->shutdown();  // drives off at once if the ramp did not finish
+  std::vector<TelemetrySample> rest;
+  drainTelemetry(&rest);
+  finishRecording("disconnected");
+  if (simulator_) config_.simulator_initial = simulator_->trueState();  // reconnect where it was
+  loop_.reset();
+  backend_.reset();
+  simulator_ = nullptr;
+}
+
+void RuntimeSession::start() {
+  if (!loop_) return;
+  if (config_.auto_record && !recorder_.active()) beginRecording();
+  loop_->start();
+}
+
+void RuntimeSession::stop() {
+  if (loop_) loop_->stop();
+}
+
+void RuntimeSession::reset() {
+  if (loop_) loop_->reset();
+}
+
+void RuntimeSession::emergencyStop() {
+  if (loop_) loop_->emergencyStop();
+}
+
+void RuntimeSession::setParameters(const RuntimeParameters& p) {
+  parameters_ = p;
+  if (!loop_) return;
+  loop_->setParameters(p);
+  recorder_.note(loop_->status().t_s, "parameters", output::runtimeParametersToJson(p));
+}
+
+RuntimeParameters RuntimeSession::parameters() const { return parameters_; }
+
+LoopStatus RuntimeSession::status() const { return loop_ ? loop_->status() : LoopStatus{}; }
+
+LinkCounters RuntimeSession::counters() const { return backend_ ? backend_->counters() : LinkCounters{}; }
+
+std::size_t RuntimeSession::drainTelemetry(std::vector<TelemetrySample>* out) {
+  if (!loop_) return 0;
+  const std::size_t first = out->size();
+  TelemetrySample s;
+  while (loop_->telemetry().pop(&s)) out->push_back(s);
+  const std::vector<TelemetrySample> fresh(out->begin() + static_cast<std::ptrdiff_t>(first), out->end());
+  recorder_.append(fresh);
+  trackRunEnd(fresh);
+  return fresh.size();
+}
+
+void RuntimeSession::trackRunEnd(const std::vector<TelemetrySample>& fresh) {
+  if (!recorder_.active()) return;
+  for (const TelemetrySample& s : fresh) {
+    const bool driving = s.state == LoopState::kRunning || s.state == LoopState::kStopping;
+    if (driving) idle_samples_since_run_ = 0;
+    else if (idle_samples_since_run_ >= 0) ++idle_samples_since_run_;
+  }
+  if (idle_samples_since_run_ >= kRecordingTailSamples) finishRecording("run ended");
+}
+
+void RuntimeSession::beginRecording() {
+  const std::string path = next_recording_.empty() ? recording::newRecordingPath(folder_, backendName()) : next_recording_;
+  next_recording_.clear();
+  QJsonObject meta{{"software", "CraneLab"},
+                   {"version", QString::fromStdString(config_.version)},
+                   {"backend", QString::fromStdString(backendName())},
+                   {"parameters", output::runtimeParametersToJson(parameters_)},
+                   {"crane", config::parametersToJson(config_.params)},
+                   {"loop_period_s", config_.loop.period_s},
+                   {"nominal_model", QString::fromUtf8(modelKindName(config_.loop.nominal_model).data())}};
+  if (simulator_) meta["simulator"] = simulatorOptionsJson(simulator_options_);
+  try {
+    recorder_.begin(path, meta);
+    last_recording_ = path;
+    idle_samples_since_run_ = 0;
+  } catch (const std::exception&) {
+    last_recording_.clear();  // the run goes on; currentRecording() shows that nothing is recorded
+  }
+}
+
+void RuntimeSession::finishRecording(const char* why) {
+  if (!recorder_.active()) return;
+  const LoopStatus s = status();
+  recorder_.finish({{"end", why},
+                    {"final_state", loopStateName(s.state)},
+                    {"fault", faultMessage(s.fault)},
+                    {"loop_period_p99_us", s.period.p99_us},
+                    {"overruns", static_cast<double>(s.overruns)}});
+  idle_samples_since_run_ = -1;
+}
+
+std::string RuntimeSession::currentRecording() const { return recorder_.active() ? last_recording_ : std::string(); }
+
+void RuntimeSession::pushPayload(Coord axis, double delta_rad_per_s) {
+  if (simulator_) simulator_->requestSwingImpulse(axis, delta_rad_per_s);
+}
+
+bool RuntimeSession::setSimulatorOptions(const ui::SimulatorOptions& options, std::string* error) {
+  if (!simulator_) {
+    if (error) *error = "not connected to the simulator";
+    return false;
+  }
+  const LoopState s = loop_->status().state;
+  if (s == LoopState::kRunning || s == LoopState::kStopping) {
+    if (error) *error = "stop the run first: the simulator restarts with the new switches";
+    return false;
+  }
+  return connectSimulator(options, error);  // continues from the current simulated state
+}
+
+}  // namespace cranelab::app

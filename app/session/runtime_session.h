@@ -1,0 +1,84 @@
+#pragma once
+// Owns what a run needs: a backend (simulator or serial), the control loop driving it and
+// the recorder. Implements the GUI's RuntimeLink and serves `cranelab run` too, so both
+// take the same path to the hardware. Every run is recorded automatically: a recording
+// starts with start() and ends one second after the loop left running/stopping (or at
+// disconnect), so the stop ramp and any fault are in the file.
+#include <memory>
+#include <string>
+
+#include "recording/run_recorder.h"
+#include "runtime/control_loop.h"
+#include "session/runtime_link.h"
+
+namespace cranelab {
+class SimulatorBackend;
+}
+
+namespace cranelab::app {
+
+struct SessionConfig {
+  CraneParameters params;                  ///< simulated crane and the controller's nominal model
+  LoopConfig loop;                         ///< period, pacing, estimator, nominal model
+  std::string recording_folder;            ///< empty: recording::defaultRecordingFolder()
+  bool auto_record = true;
+  CraneState simulator_initial = [] {
+    CraneState s;
+    s.q[kX] = 0.05;  // inside the default travel limits (0.02-0.55 m)
+    return s;
+  }();
+  std::string version = "unknown";
+};
+
+class RuntimeSession final : public ui::RuntimeLink {
+ public:
+  explicit RuntimeSession(SessionConfig config);
+  ~RuntimeSession() override;  ///< disconnect()
+
+  bool connectSimulator(const ui::SimulatorOptions& options, std::string* error) override;
+  bool connectSerial(const std::string& path, std::string* error) override;
+  void disconnect() override;
+  bool connected() const override { return loop_ != nullptr; }
+  bool onSimulator() const override { return simulator_ != nullptr; }
+  std::string backendName() const override;
+
+  void start() override;
+  void stop() override;
+  void reset() override;
+  void emergencyStop() override;
+
+  void setParameters(const RuntimeParameters& p) override;
+  RuntimeParameters parameters() const override;
+  LoopStatus status() const override;
+  LinkCounters counters() const override;
+  std::size_t drainTelemetry(std::vector<TelemetrySample>* out) override;
+
+  void pushPayload(Coord axis, double delta_rad_per_s) override;
+  bool setSimulatorOptions(const ui::SimulatorOptions& options, std::string* error) override;
+  std::string recordingFolder() const override { return folder_; }
+  std::string currentRecording() const override;
+
+  /// The next recording goes to this file instead of a fresh name in the folder.
+  void recordNextRunTo(const std::string& csv_path) { next_recording_ = csv_path; }
+  const recording::RunRecorder& recorder() const { return recorder_; }
+
+ private:
+  bool launch(std::unique_ptr<HardwareInterface> backend, std::string* error);
+  void beginRecording();
+  void finishRecording(const char* why);
+  void trackRunEnd(const std::vector<TelemetrySample>& fresh);
+
+  SessionConfig config_;
+  std::string folder_;
+  RuntimeParameters parameters_;
+  ui::SimulatorOptions simulator_options_;
+  std::unique_ptr<HardwareInterface> backend_;
+  SimulatorBackend* simulator_ = nullptr;  ///< backend_ when it is the simulator
+  std::unique_ptr<ControlLoop> loop_;
+  recording::RunRecorder recorder_;
+  std::string next_recording_;
+  std::string last_recording_;
+  long idle_samples_since_run_ = -1;  ///< -1: no run being recorded
+};
+
+}  // namespace cranelab::app

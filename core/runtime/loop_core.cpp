@@ -1,0 +1,248 @@
+#include "runtime/loop_core.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "runtime/bumpless_transfer.h"
+
+namespace cranelab {
+namespace {
+
+bool sameGains(const SlidingGains& a, const SlidingGains& b) {
+  return a.lambda1 == b.lambda1 && a.lambda2 == b.lambda2 && a.lambda3 == b.lambda3 &&
+         a.alpha == b.alpha && a.K == b.K;
+}
+
+bool sameControllerConfig(const ControllerConfig& a, const ControllerConfig& b) {
+  return a.type == b.type && a.epsilon == b.epsilon && a.reaching_free == b.reaching_free &&
+         sameGains(a.gains, b.gains);
+}
+
+/// Whether a travel limit cut the duty of actuated axis i (0 = x, 1 = theta).
+bool axisInhibited(std::uint8_t bits, int i) {
+  const std::uint8_t mask = i == 0 ? (kInhibitXNegative | kInhibitXPositive)
+                                   : (kInhibitThetaNegative | kInhibitThetaPositive);
+  return (bits & mask) != 0;
+}
+
+}  // namespace
+
+LoopCore::LoopCore(HardwareInterface& hw, const LoopConfig& config,
+                   const RuntimeParameters& initial)
+    : hw_(hw),
+      stop_ramp_s_(config.stop_ramp_s),
+      velocity_source_(config.velocity_source),
+      nominal_(makePlantModel(config.nominal_model, config.nominal_params)),
+      actuators_(config.nominal_params),
+      setpoint_(initial.setpoint),
+      estimator_(config.estimator),
+      supervisor_(initial.limits) {
+  controller_.emplace(*nominal_, initial.controller);
+}
+
+void LoopCore::begin(double t_s) {
+  supervisor_.reset(t_s);
+  have_position_ = false;
+}
+
+std::uint32_t LoopCore::step(double t_s, double dt_s, ParameterExchange& parameters,
+                             std::atomic<std::uint32_t>& commands) {
+  readSensors(t_s, dt_s);
+  estimate(dt_s);
+  integrate(dt_s);
+  if (parameters.takeLatest()) applyParameters(parameters.current());
+  parameter_version_ = parameters.currentVersion();
+  const std::uint32_t bits = commands.exchange(0, std::memory_order_acq_rel);
+  handleCommands(bits, t_s);
+  const Vec2 demand = controlling() ? controlDemand(t_s) : Vec2::Zero();
+  // A second, late look for an emergency stop only (other commands wait for the next step).
+  const std::uint32_t late =
+      commands.fetch_and(~std::uint32_t{kCommandEmergencyStop}, std::memory_order_acq_rel);
+  if (late & kCommandEmergencyStop) raise(FaultCode::kEmergencyStop);
+  const SafetyVerdict verdict = supervisor_.check(t_s, frame_, measured_q_, demand);
+  writeDuty(t_s, dt_s, verdict.duty);
+  finishStep(t_s, verdict);
+  return bits | (late & kCommandEmergencyStop);
+}
+
+void LoopCore::end(double t_s, double dt_s) {
+  if (!drives_active_) return;
+  hw_.write(t_s, dt_s, ActuatorCommand{});
+  deactivateDrives();
+}
+
+void LoopCore::readSensors(double t_s, double dt_s) {
+  const HwResult result = hw_.read(t_s, dt_s, &frame_);
+  if (!result.ok()) {
+    frame_.fresh = false;
+    raise(FaultCode::kBackendReadError, result.reason.c_str());
+    return;
+  }
+  if (frame_.fresh) measured_q_ = frame_.q;
+}
+
+void LoopCore::estimate(double dt_s) {
+  if (frame_.fresh && !have_position_) {
+    estimator_.reset(frame_.q);
+    have_position_ = true;
+  } else if (frame_.fresh) {
+    estimator_.update(frame_.q, dt_s);
+  } else {
+    estimator_.predict(dt_s);
+  }
+  estimate_ = estimator_.estimate();
+  if (velocity_source_ != nullptr) estimate_.qd = velocity_source_->velocities();
+}
+
+void LoopCore::integrate(double dt_s) {
+  const Vec2 qa = actuated(estimate_.q);
+  if (controlling() && controller_->config().type == ControllerType::kIsmc) {
+    const Vec2 mean_error = 0.5 * (previous_qa_ + qa) - setpoint_;
+    for (int i = 0; i < 2; ++i)
+      if (!axisInhibited(inhibited_, i)) integral_.integral_error[i] += dt_s * mean_error[i];
+  }
+  previous_qa_ = qa;
+}
+
+void LoopCore::applyParameters(const RuntimeParameters& next) {
+  supervisor_.setLimits(next.limits);
+  if (!sameControllerConfig(controller_->config(), next.controller))
+    switchController(next.controller, next.setpoint);
+  setpoint_ = next.setpoint;
+}
+
+void LoopCore::switchController(const ControllerConfig& next, const Vec2& next_setpoint) {
+  if (!controlling() || next.type != ControllerType::kIsmc) {
+    controller_.emplace(*nominal_, next);
+    integral_ = ControllerState{};  // SMC has none; an idle ISMC gets initialState() on start
+    return;
+  }
+  // The force the outgoing law would apply now: what the incoming ISMC should match.
+  const ControlResult outgoing = controller_->compute(estimate_, setpoint_, integral_);
+  const Vec2 target = outgoing.ok() ? outgoing.force : sample_.force;
+  controller_.emplace(*nominal_, next);
+  integral_ = bumplessIntegral(*controller_, estimate_, next_setpoint, target);
+}
+
+Vec2 LoopCore::controlDemand(double t_s) {
+  const ControlResult u = controller_->compute(estimate_, setpoint_, integral_);
+  sample_.force = u.force;
+  sample_.surface = u.surface;
+  if (!u.ok()) {
+    raise(FaultCode::kControlLawError, controlStatusMessage(u.status));
+    return Vec2::Zero();
+  }
+  const Vec2 duty = actuators_.dutyFor(u.force, actuated(estimate_.qd));
+  return mode_ == Mode::kStopping ? Vec2(duty * rampFactor(t_s)) : duty;
+}
+
+void LoopCore::handleCommands(std::uint32_t bits, double t_s) {
+  if (bits & kCommandReset) resetLatches(t_s);
+  if (bits & kCommandStart) start_pending_ = true;
+  if (start_pending_) startDrives();
+  if ((bits & kCommandStop) && mode_ == Mode::kRunning) {
+    mode_ = Mode::kStopping;
+    stop_started_t_s_ = t_s;
+  }
+  if (bits & kCommandEmergencyStop) raise(FaultCode::kEmergencyStop);
+}
+
+void LoopCore::startDrives() {
+  if (mode_ != Mode::kIdle || supervisor_.latched() != FaultCode::kNone) {
+    start_pending_ = false;  // start is only meaningful from a healthy idle
+    return;
+  }
+  if (!have_position_) return;  // keep it pending until the first position arrives
+  start_pending_ = false;
+  const HwResult result = hw_.activate();
+  if (!result.ok()) {
+    raise(FaultCode::kBackendActivateError, result.reason.c_str());
+    return;
+  }
+  drives_active_ = true;
+  mode_ = Mode::kRunning;
+  integral_ = controller_->initialState(estimate_, setpoint_);
+  previous_qa_ = actuated(estimate_.q);
+}
+
+void LoopCore::resetLatches(double t_s) {
+  if (mode_ != Mode::kIdle) return;  // never while driving: it would bump the control
+  supervisor_.reset(t_s);
+  integral_ = ControllerState{};
+  fault_detail_[0] = '\0';
+  have_position_ = frame_.fresh && frame_.q.allFinite();
+  if (have_position_) estimator_.reset(frame_.q);
+}
+
+void LoopCore::writeDuty(double t_s, double dt_s, const Vec2& duty) {
+  const HwResult result = hw_.write(t_s, dt_s, ActuatorCommand{duty});
+  if (!result.ok()) raise(FaultCode::kBackendWriteError, result.reason.c_str());
+  sample_.duty = duty;
+}
+
+void LoopCore::finishStep(double t_s, const SafetyVerdict& verdict) {
+  inhibited_ = verdict.inhibited;
+  if (supervisor_.latched() != FaultCode::kNone) {
+    start_pending_ = false;
+    deactivateDrives();
+  } else if (mode_ == Mode::kStopping && rampFactor(t_s) <= 0.0) {
+    deactivateDrives();  // the duty just written was zero
+  }
+  if (!controlling()) {
+    sample_.force.setZero();
+    sample_.surface.setZero();
+  }
+  sample_.t_s = t_s;
+  sample_.q = estimate_.q;
+  sample_.qd = estimate_.qd;
+  sample_.setpoint = setpoint_;
+  sample_.fault = supervisor_.latched();
+  sample_.controller = controller_->config().type;
+  sample_.state = state();
+}
+
+void LoopCore::deactivateDrives() {
+  mode_ = Mode::kIdle;
+  if (!drives_active_) return;
+  drives_active_ = false;
+  const HwResult result = hw_.deactivate();
+  if (!result.ok()) raise(FaultCode::kBackendDeactivateError, result.reason.c_str());
+}
+
+double LoopCore::rampFactor(double t_s) const {
+  if (stop_ramp_s_ <= 0.0) return 0.0;
+  return std::clamp(1.0 - (t_s - stop_started_t_s_) / stop_ramp_s_, 0.0, 1.0);
+}
+
+void LoopCore::raise(FaultCode code, const char* detail) {
+  if (supervisor_.latched() != FaultCode::kNone) return;  // the first reason is kept
+  supervisor_.latch(code);
+  std::strncpy(fault_detail_, detail, sizeof fault_detail_ - 1);
+  fault_detail_[sizeof fault_detail_ - 1] = '\0';
+}
+
+LoopState LoopCore::state() const {
+  const FaultCode latched = supervisor_.latched();
+  if (latched == FaultCode::kEmergencyStop) return LoopState::kEstopped;
+  if (latched != FaultCode::kNone) return LoopState::kFault;
+  switch (mode_) {
+    case Mode::kRunning:
+      return LoopState::kRunning;
+    case Mode::kStopping:
+      return LoopState::kStopping;
+    case Mode::kIdle:
+      break;
+  }
+  return LoopState::kIdle;
+}
+
+void LoopCore::fillStatus(LoopStatus* status) const {
+  status->state = state();
+  status->fault = supervisor_.latched();
+  std::memcpy(status->fault_detail, fault_detail_, sizeof fault_detail_);
+  status->controller = controller_->config().type;
+  status->parameter_version = parameter_version_;
+  status->travel_inhibited = inhibited_;
+}
+
+}  // namespace cranelab

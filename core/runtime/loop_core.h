@@ -1,0 +1,110 @@
+#pragma once
+// One step of the control loop, without threads or timing (ControlLoop adds those):
+//   read -> estimate -> integrate -> parameters -> commands -> control
+//        -> emergency stop -> safety -> write
+//
+// Parameters are taken after the estimate so that a controller switch sees the
+// current state (bumpless hand-over), but before any control output of the step.
+// Commands are taken before the control law, so a start drives in the same step;
+// the command word is looked at once more just before the safety check, for an
+// emergency stop only, so that one posted at any time before then zeroes this very
+// step's duty.
+//
+// The ISMC integral int(e_a) is integrated with the trapezoidal rule over the last
+// step: z += dt/2 (e_a(t_k-1) + e_a(t_k)), second-order accurate like the plant's
+// RK4 in the offline simulation, and paused on an axis whose outward duty a travel
+// limit cut (conditional integration: no wind-up against a limit).
+//
+// write() is called every step, with zero duty whenever the drives are off, so the
+// simulator advances in lock-step and a device's command watchdog stays fed.
+// Everything here runs in the loop thread: no locks, no allocation, no logging.
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "dynamics/actuator.h"
+#include "runtime/hardware_interface.h"
+#include "runtime/loop_config.h"
+#include "runtime/loop_status.h"
+#include "runtime/safety_supervisor.h"
+#include "runtime/state_estimator.h"
+
+namespace cranelab {
+
+/// Bits of the command word other threads post to the loop.
+enum LoopCommand : std::uint32_t {
+  kCommandStart = 1u << 0,            ///< idle -> activate drives, control on
+  kCommandStop = 1u << 1,             ///< running -> ramp the duty to zero, then drives off
+  kCommandReset = 1u << 2,            ///< clear a fault/e-stop latch, reset integral and estimator
+  kCommandEmergencyStop = 1u << 3,    ///< zero duty in this step, latched until reset
+  kCommandClearStatistics = 1u << 4,  ///< handled by ControlLoop
+};
+
+class LoopCore {
+ public:
+  LoopCore(HardwareInterface& hw, const LoopConfig& config, const RuntimeParameters& initial);
+  LoopCore(const LoopCore&) = delete;
+  LoopCore& operator=(const LoopCore&) = delete;
+
+  /// Before the first step: the sensor watchdog starts at loop time t_s.
+  void begin(double t_s);
+  /// One step at loop time t_s, dt_s after the previous one. Returns the command bits taken.
+  std::uint32_t step(double t_s, double dt_s, ParameterExchange& parameters,
+                     std::atomic<std::uint32_t>& commands);
+  /// After the last step: zero duty and drives off if they were on.
+  void end(double t_s, double dt_s);
+
+  LoopState state() const;
+  /// The step just run (step number and period are ControlLoop's to fill in).
+  const TelemetrySample& sample() const { return sample_; }
+  /// State, fault, detail, controller and parameter version of the last step.
+  void fillStatus(LoopStatus* status) const;
+
+ private:
+  enum class Mode { kIdle, kRunning, kStopping };
+  bool controlling() const { return mode_ != Mode::kIdle && drives_active_; }
+
+  void readSensors(double t_s, double dt_s);
+  void estimate(double dt_s);
+  void integrate(double dt_s);
+  void applyParameters(const RuntimeParameters& next);
+  void switchController(const ControllerConfig& next, const Vec2& next_setpoint);
+  Vec2 controlDemand(double t_s);
+  void handleCommands(std::uint32_t bits, double t_s);
+  void startDrives();
+  void resetLatches(double t_s);
+  void writeDuty(double t_s, double dt_s, const Vec2& duty);
+  void finishStep(double t_s, const SafetyVerdict& verdict);
+  void deactivateDrives();
+  double rampFactor(double t_s) const;
+  void raise(FaultCode code, const char* detail = "");
+
+  HardwareInterface& hw_;
+  const double stop_ramp_s_;
+  const VelocitySource* const velocity_source_;
+  std::unique_ptr<PlantModel> nominal_;
+  Actuators actuators_;
+  std::optional<SlidingModeController> controller_;  ///< re-emplaced on a gain change
+  ControllerState integral_;
+  Vec2 previous_qa_ = Vec2::Zero();  ///< q_a at the previous step, for the trapezoid
+  Vec2 setpoint_;
+  std::uint64_t parameter_version_ = 0;
+  StateEstimator estimator_;
+  SafetySupervisor supervisor_;
+
+  Mode mode_ = Mode::kIdle;
+  bool drives_active_ = false;
+  bool have_position_ = false;  ///< a fresh frame has arrived since begin()/reset
+  bool start_pending_ = false;  ///< start requested before the first position
+  double stop_started_t_s_ = 0.0;
+  std::uint8_t inhibited_ = 0;  ///< TravelInhibit bits of the previous step
+
+  SensorFrame frame_;
+  Vec4 measured_q_ = Vec4::Zero();  ///< latest fresh positions (what safety checks)
+  CraneState estimate_;             ///< what the controller uses
+  TelemetrySample sample_;
+  char fault_detail_[LoopStatus::kDetailSize] = {};
+};
+
+}  // namespace cranelab

@@ -1,0 +1,69 @@
+#include "runtime/safety_supervisor.h"
+
+#include <algorithm>
+
+namespace cranelab {
+namespace {
+constexpr std::uint32_t kLimitSwitches = kLimitXMin | kLimitXMax | kLimitThetaMin | kLimitThetaMax;
+// Loop times are multiples of the period in floating point: compare with a margin
+// well below any period so that exactly 20 ms of silence counts as 20 ms.
+constexpr double kTimeMargin_s = 1e-9;
+
+/// Cuts the duty u towards the outside when the position is at or beyond a limit.
+double limitAxis(double position, double lo, double hi, double u, std::uint8_t below_bit,
+                 std::uint8_t above_bit, std::uint8_t* inhibited) {
+  if (position <= lo && u < 0.0) {
+    *inhibited |= below_bit;
+    return 0.0;
+  }
+  if (position >= hi && u > 0.0) {
+    *inhibited |= above_bit;
+    return 0.0;
+  }
+  return u;
+}
+}  // namespace
+
+void SafetySupervisor::reset(double t_s) {
+  latched_ = FaultCode::kNone;
+  last_fresh_t_s_ = t_s;
+}
+
+void SafetySupervisor::latch(FaultCode code) {
+  if (latched_ == FaultCode::kNone) latched_ = code;
+}
+
+FaultCode SafetySupervisor::findFault(double t_s, const SensorFrame& frame, const Vec4& q,
+                                      const Vec2& duty) const {
+  if (t_s - last_fresh_t_s_ >= limits_.sensor_timeout_s - kTimeMargin_s)
+    return FaultCode::kSensorTimeout;
+  if (frame.flags & kDeviceFault) return FaultCode::kDeviceFault;
+  if (frame.flags & kDeviceWatchdog) return FaultCode::kDeviceWatchdog;
+  if (frame.flags & kLimitSwitches) return FaultCode::kLimitSwitch;
+  if (!q.allFinite()) return FaultCode::kNonFiniteMeasurement;
+  const double swing = std::max(std::abs(q[kAlpha]), std::abs(q[kBeta]));
+  if (swing > limits_.swing_limit_rad) return FaultCode::kSwingLimit;
+  if (!duty.allFinite()) return FaultCode::kNonFiniteCommand;
+  return FaultCode::kNone;
+}
+
+Vec2 SafetySupervisor::applyTravelLimits(const Vec4& q, const Vec2& duty,
+                                         std::uint8_t* inhibited) const {
+  const Vec2 u = duty.cwiseMax(-1.0).cwiseMin(1.0);  // PWM saturation to [-1, 1]
+  return {limitAxis(q[kX], limits_.x_min_m, limits_.x_max_m, u[0], kInhibitXNegative,
+                    kInhibitXPositive, inhibited),
+          limitAxis(q[kTheta], limits_.theta_min_rad, limits_.theta_max_rad, u[1],
+                    kInhibitThetaNegative, kInhibitThetaPositive, inhibited)};
+}
+
+SafetyVerdict SafetySupervisor::check(double t_s, const SensorFrame& frame, const Vec4& q,
+                                      const Vec2& duty) {
+  if (frame.fresh) last_fresh_t_s_ = t_s;
+  if (latched_ == FaultCode::kNone) latch(findFault(t_s, frame, q, duty));
+  SafetyVerdict verdict;
+  verdict.fault = latched_;
+  if (latched_ == FaultCode::kNone) verdict.duty = applyTravelLimits(q, duty, &verdict.inhibited);
+  return verdict;
+}
+
+}  // namespace cranelab

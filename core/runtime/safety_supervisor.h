@@ -1,0 +1,80 @@
+#pragma once
+// Checks every step, independently of the controller, what may reach the drives.
+//
+// Latched faults (zero duty until reset()): a fault latched from outside (e-stop,
+// backend error, control-law failure), no fresh sensor frame for sensor_timeout_s,
+// a device fault or device watchdog flag, a pressed limit switch, a non-finite
+// position or duty, |alpha| or |beta| beyond swing_limit_rad. The first reason is
+// kept until reset.
+//
+// Software travel limits do not latch: at or beyond a limit, the duty that would
+// drive the axis further out is cut to zero, so the trolley or jib stops there
+// (back-EMF braking of the shorted drive) and can still be driven back inside.
+// A start outside the band (e.g. the trolley parked at x = 0 below x_min) is
+// therefore allowed and moves inwards only.
+//
+// Default limits: x in [0.02, 0.55] m (the jib's usable length inside the end
+// stops); theta in [-pi, pi] (half a turn either way from the home position, so
+// the slip-ring-less cabling never winds up by more than one turn, and the
+// paper's 135 deg set-point lies inside); swing 30 deg (the paper's runs stay
+// below 5 deg, so 30 deg means something is wrong); sensor timeout 20 ms.
+#include <cmath>
+#include <cstdint>
+
+#include "dynamics/types.h"
+#include "runtime/fault.h"
+#include "runtime/hardware_interface.h"
+
+namespace cranelab {
+
+struct SafetyLimits {
+  double x_min_m = 0.02;
+  double x_max_m = 0.55;
+  double theta_min_rad = -M_PI;
+  double theta_max_rad = M_PI;
+  double swing_limit_rad = 30.0 * M_PI / 180.0;
+  double sensor_timeout_s = 0.020;
+};
+
+/// Bits of SafetyVerdict::inhibited: a direction whose duty a travel limit cut.
+enum TravelInhibit : std::uint8_t {
+  kInhibitXNegative = 1u << 0,      ///< x at/below x_min: negative duty cut
+  kInhibitXPositive = 1u << 1,      ///< x at/above x_max: positive duty cut
+  kInhibitThetaNegative = 1u << 2,  ///< theta at/below theta_min: negative duty cut
+  kInhibitThetaPositive = 1u << 3,  ///< theta at/above theta_max: positive duty cut
+};
+
+struct SafetyVerdict {
+  Vec2 duty = Vec2::Zero();            ///< what may be written: saturated, limited, or zero
+  FaultCode fault = FaultCode::kNone;  ///< the latched fault, if any
+  std::uint8_t inhibited = 0;          ///< TravelInhibit bits that changed the duty this step
+  bool ok() const { return fault == FaultCode::kNone; }
+};
+
+class SafetySupervisor {
+ public:
+  explicit SafetySupervisor(const SafetyLimits& limits = {}) : limits_(limits) {}
+
+  void setLimits(const SafetyLimits& limits) { limits_ = limits; }
+  const SafetyLimits& limits() const { return limits_; }
+
+  /// Clears the latch and restarts the frame watchdog at loop time t_s.
+  void reset(double t_s);
+  /// Latches a fault found elsewhere; ignored when one is already latched.
+  void latch(FaultCode code);
+  FaultCode latched() const { return latched_; }
+
+  /// One step at loop time t_s: the frame just read, the latest positions q and the
+  /// duty the controller asks for.
+  SafetyVerdict check(double t_s, const SensorFrame& frame, const Vec4& q, const Vec2& duty);
+
+ private:
+  FaultCode findFault(double t_s, const SensorFrame& frame, const Vec4& q, const Vec2& duty) const;
+  Vec2 applyTravelLimits(const Vec4& q, const Vec2& duty, std::uint8_t* inhibited) const;
+
+  SafetyLimits limits_;
+  FaultCode latched_ = FaultCode::kNone;
+  double last_fresh_t_s_ = 0.0;
+};
+
+}  // namespace cranelab

@@ -1,0 +1,52 @@
+#pragma once
+// Velocities of all four coordinates from encoder positions: one alpha-beta
+// observer (a position/velocity Luenberger observer for a double integrator)
+// per axis. Per sample of length T, with measurement y:
+//   predict  x- = x + T v
+//   correct  r = y - x-,   x = x- + a r,   v = v + (b / T) r
+// with a = 1 - p^2 and b = (1 - p)^2, p = exp(-w T): both observer poles at p,
+// the exact discretisation of a critically damped pair at s = -w. From y to v
+// this is a derivative behind a critically damped second-order low-pass,
+//   v/y = w^2 s / (s + w)^2,   w = 2 pi f_c,
+// so the velocity lags by 2 atan(f / f_c) and is attenuated by 1 / (1 + (f/f_c)^2).
+//
+// Default bandwidths f_c: 40 Hz for x and theta (fast drives; at 1 kHz the
+// observer still settles in ~10 samples), 20 Hz for alpha and beta, whose
+// swing is ~0.6 Hz: 3.4 deg of phase lag and 0.1 % attenuation there, while
+// the noise from 1.5 mrad encoder steps is half that of a 40 Hz filter.
+//
+// The controller gets the measured position itself on a fresh frame (no lag)
+// and the predicted position when a frame is missing.
+#include "dynamics/types.h"
+
+namespace cranelab {
+
+struct EstimatorConfig {
+  Vec4 bandwidth_hz{40.0, 40.0, 20.0, 20.0};  ///< f_c per axis [x, theta, alpha, beta]
+};
+
+class StateEstimator {
+ public:
+  explicit StateEstimator(const EstimatorConfig& config = {});
+
+  /// Restart at rest at the positions q.
+  void reset(const Vec4& q);
+  /// A fresh frame with positions q, dt seconds after the previous step.
+  const CraneState& update(const Vec4& q, double dt);
+  /// No fresh frame this step: extrapolate the positions dt seconds ahead.
+  const CraneState& predict(double dt);
+  /// Positions and velocities as of the last update or prediction.
+  const CraneState& estimate() const { return estimate_; }
+
+ private:
+  void prepareGains(double dt);
+
+  EstimatorConfig config_;
+  Vec4 position_ = Vec4::Zero();       ///< observer's position state x
+  CraneState estimate_;                ///< what the controller gets
+  double gains_dt_ = -1.0;             ///< dt the gains below were computed for
+  Vec4 position_gain_ = Vec4::Zero();  ///< a
+  Vec4 velocity_gain_ = Vec4::Zero();  ///< b / T
+};
+
+}  // namespace cranelab

@@ -1,0 +1,31 @@
+#pragma once
+// One telemetry sample per loop step (or per N steps), handed from the loop to a
+// single consumer (recorder, plot) through a lock-free SPSC ring.
+#include <cstdint>
+
+#include "control/gains.h"
+#include "dynamics/types.h"
+#include "runtime/fault.h"
+#include "runtime/loop_status.h"
+#include "runtime/spsc_ring.h"
+
+namespace cranelab {
+
+struct TelemetrySample {
+  double t_s = 0.0;
+  std::uint64_t step = 0;
+  Vec4 q = Vec4::Zero();         ///< positions the controller used [m, rad, rad, rad]
+  Vec4 qd = Vec4::Zero();        ///< estimated (or true, with a velocity source) velocities
+  Vec2 setpoint = Vec2::Zero();  ///< [x_d m, theta_d rad]
+  Vec2 force = Vec2::Zero();     ///< controller demand [F_x N, F_theta N m]
+  Vec2 duty = Vec2::Zero();      ///< written PWM duty [U_x, U_theta] after the safety checks
+  Vec2 surface = Vec2::Zero();   ///< sliding variables [s_1, s_2]
+  float loop_period_us = 0.0f;   ///< wake-up to wake-up of this step
+  FaultCode fault = FaultCode::kNone;
+  ControllerType controller = ControllerType::kIsmc;
+  LoopState state = LoopState::kIdle;
+};
+
+using TelemetryRing = SpscRing<TelemetrySample>;
+
+}  // namespace cranelab

@@ -1,0 +1,110 @@
+#include "emulated_device.h"
+
+#include <type_traits>
+
+#include "protocol/encoder_scale.h"
+#include "runtime/hardware_interface.h"
+
+namespace cranelab::emulator {
+
+using protocol::FaultCode;
+
+EmulatedDevice::EmulatedDevice(const DeviceConfig& config)
+    : config_(config), plant_(config.plant, config.params) {
+  state_.q[kX] = config.x0_m;
+}
+
+void EmulatedDevice::receive(const protocol::Frame& frame, std::uint64_t now_us,
+                             std::vector<protocol::Frame>* replies) {
+  std::visit(
+      [&](const auto& f) {
+        using F = std::decay_t<decltype(f)>;
+        if constexpr (std::is_same_v<F, protocol::HelloFrame>) onHello(f, now_us, replies);
+        if constexpr (std::is_same_v<F, protocol::CommandFrame>) onCommand(f, now_us, replies);
+        if constexpr (std::is_same_v<F, protocol::HeartbeatFrame>) ++counters_.heartbeats;
+        // A device ignores the frames only it sends (HelloAck, Sensor, Fault).
+      },
+      frame);
+}
+
+void EmulatedDevice::receiveUnknownType(std::uint8_t type, std::uint64_t now_us,
+                                        std::vector<protocol::Frame>* replies) {
+  fault(FaultCode::kUnknownFrameType, type, now_us, replies);
+}
+
+void EmulatedDevice::onHello(const protocol::HelloFrame& hello, std::uint64_t now_us,
+                             std::vector<protocol::Frame>* replies) {
+  ++counters_.hellos;
+  protocol::HelloAckFrame ack;
+  ack.protocol_version = config_.protocol_version;
+  ack.device_id = config_.device_id;
+  ack.setFirmwareText(config_.firmware);
+  replies->push_back(ack);
+  // A (re)handshake restarts the stream and stops the drives until a command.
+  linked_ = hello.protocol_version == config_.protocol_version;
+  sensor_sequence_ = 0;
+  tripped_ = true;
+  input_ = HeldInput{};
+  commands_.restart();
+  if (!linked_) fault(FaultCode::kVersionMismatch, hello.protocol_version, now_us, replies);
+}
+
+void EmulatedDevice::onCommand(const protocol::CommandFrame& command, std::uint64_t now_us,
+                               std::vector<protocol::Frame>* replies) {
+  if (!linked_) {
+    fault(FaultCode::kCommandBeforeHandshake, command.sequence, now_us, replies);
+    return;
+  }
+  const std::uint64_t lost_before = commands_.lost();
+  if (commands_.accept(command.sequence) == protocol::SequenceVerdict::kRepeated) {
+    ++counters_.commands_repeated;
+    return;
+  }
+  counters_.commands_lost += commands_.lost() - lost_before;
+  ++counters_.commands_applied;
+  input_.duty = {protocol::dutyFromWire(command.duty[0]), protocol::dutyFromWire(command.duty[1])};
+  last_command_us_ = now_us;
+  tripped_ = false;
+}
+
+void EmulatedDevice::runWatchdog(std::uint64_t now_us, std::vector<protocol::Frame>* replies) {
+  if (tripped_ || now_us - last_command_us_ < config_.watchdog_us) return;
+  tripped_ = true;
+  input_ = HeldInput{};
+  ++counters_.watchdog_trips;
+  fault(FaultCode::kWatchdogExpired, commands_.last(), now_us, replies);
+}
+
+std::optional<protocol::SensorDataFrame> EmulatedDevice::tick(
+    std::uint64_t now_us, double dt_s, std::vector<protocol::Frame>* replies) {
+  runWatchdog(now_us, replies);
+  // Latch the encoders at the start of the tick, then let the crane move.
+  protocol::SensorDataFrame frame;
+  frame.sequence = sensor_sequence_;
+  frame.device_time_us = now_us;
+  frame.counts = protocol::kEncoderScaleV1.toCounts(
+      {state_.q[kX], state_.q[kTheta], state_.q[kAlpha], state_.q[kBeta]});
+  frame.flags = flags();
+  state_ = plant_.step(state_, input_, dt_s);
+  if (!linked_) return std::nullopt;
+  ++sensor_sequence_;
+  return frame;
+}
+
+std::uint32_t EmulatedDevice::flags() const {
+  std::uint32_t f = tripped_ ? kDeviceWatchdog : 0u;
+  if (state_.q[kX] <= config_.x_limit_switch_m[0]) f |= kLimitXMin;
+  if (state_.q[kX] >= config_.x_limit_switch_m[1]) f |= kLimitXMax;
+  return f;  // no jib limit switches, as the hal/sim default
+}
+
+void EmulatedDevice::fault(FaultCode code, std::uint32_t detail, std::uint64_t now_us,
+                           std::vector<protocol::Frame>* replies) {
+  auto& last = last_fault_us_.at(static_cast<std::size_t>(code) % last_fault_us_.size());
+  if (last && now_us - *last < 100000) return;  // at most 10 per second per code
+  last = now_us;
+  ++counters_.faults_sent;
+  replies->push_back(protocol::FaultFrame{code, detail});
+}
+
+}  // namespace cranelab::emulator

@@ -1,0 +1,85 @@
+#pragma once
+// The device side of the serial protocol (docs/serial-protocol.md): handshake,
+// command application, the 50 ms command watchdog, fault reports, and the
+// simulated crane (cranelab::Plant in PWM mode) behind quantised encoders.
+// Pure logic: the caller moves the bytes and keeps the time.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "protocol/frames.h"
+#include "protocol/link_statistics.h"
+#include "sim/plant.h"
+
+namespace cranelab::emulator {
+
+struct DeviceConfig {
+  PlantConfig plant{ModelKind::kPaper, true, ActuatorMode::kPwm};
+  CraneParameters params;
+  double x0_m = 0.0;
+  std::uint16_t protocol_version = protocol::kProtocolVersion;
+  std::uint32_t device_id = 0x454D5501u;  // "\x01UME": emulator, unit 1
+  std::string firmware = "cranelab-emulator 0.1.0";
+  std::uint64_t watchdog_us = 50000;
+  /// Trolley positions at which the limit switches close [min, max] (as hal/sim).
+  std::array<double, 2> x_limit_switch_m{-0.01, 0.60};
+};
+
+struct DeviceCounters {
+  std::uint64_t hellos = 0;
+  std::uint64_t commands_applied = 0;
+  std::uint64_t commands_lost = 0;      ///< gaps in the command sequence
+  std::uint64_t commands_repeated = 0;  ///< ignored repeats
+  std::uint64_t heartbeats = 0;
+  std::uint64_t watchdog_trips = 0;
+  std::uint64_t faults_sent = 0;
+};
+
+class EmulatedDevice {
+ public:
+  explicit EmulatedDevice(const DeviceConfig& config);
+
+  /// Handles one frame from the host at device time now_us; answers are appended.
+  void receive(const protocol::Frame& frame, std::uint64_t now_us,
+               std::vector<protocol::Frame>* replies);
+  /// A frame with a valid CRC but a type this device does not know arrived.
+  void receiveUnknownType(std::uint8_t type, std::uint64_t now_us,
+                          std::vector<protocol::Frame>* replies);
+  /// Runs the watchdog, advances the crane by dt_s, and returns the sensor frame of
+  /// this tick (none before a successful handshake). Faults are appended.
+  std::optional<protocol::SensorDataFrame> tick(std::uint64_t now_us, double dt_s,
+                                                std::vector<protocol::Frame>* replies);
+
+  bool linked() const { return linked_; }
+  bool watchdogTripped() const { return tripped_; }
+  const CraneState& state() const { return state_; }
+  const HeldInput& input() const { return input_; }
+  const DeviceCounters& counters() const { return counters_; }
+
+ private:
+  void onHello(const protocol::HelloFrame& hello, std::uint64_t now_us,
+               std::vector<protocol::Frame>* replies);
+  void onCommand(const protocol::CommandFrame& command, std::uint64_t now_us,
+                 std::vector<protocol::Frame>* replies);
+  std::uint32_t flags() const;
+  void runWatchdog(std::uint64_t now_us, std::vector<protocol::Frame>* replies);
+  /// Appends a fault unless the same code was sent less than 100 ms ago.
+  void fault(protocol::FaultCode code, std::uint32_t detail, std::uint64_t now_us,
+             std::vector<protocol::Frame>* replies);
+
+  DeviceConfig config_;
+  Plant plant_;
+  CraneState state_;
+  HeldInput input_;
+  bool linked_ = false;
+  bool tripped_ = true;  // PWM zero until the first command
+  std::uint64_t last_command_us_ = 0;
+  std::uint32_t sensor_sequence_ = 0;
+  protocol::LinkStatistics commands_;
+  std::array<std::optional<std::uint64_t>, 8> last_fault_us_{};
+  DeviceCounters counters_;
+};
+
+}  // namespace cranelab::emulator

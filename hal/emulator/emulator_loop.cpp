@@ -1,0 +1,170 @@
+#include "emulator_loop.h"
+
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <sstream>
+
+namespace cranelab::emulator {
+namespace {
+
+constexpr std::int64_t kPeriodNs = 1'000'000;
+constexpr std::int64_t kMaxLateNs = 20'000'000;
+constexpr std::size_t kMaxBacklogBytes = 16 * 1024;  // ~0.4 s of sensor frames
+
+DeviceConfig deviceConfig(const EmulatorOptions& options) {
+  DeviceConfig config;
+  config.plant.model = options.model;
+  config.x0_m = options.x0_m;
+  if (options.protocol_version != 0) config.protocol_version = options.protocol_version;
+  return config;
+}
+
+timespec toTimespec(std::int64_t ns) {
+  return {static_cast<time_t>(ns / 1'000'000'000), static_cast<long>(ns % 1'000'000'000)};
+}
+
+}  // namespace
+
+std::int64_t monotonicNs() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+EmulatorLoop::EmulatorLoop(const EmulatorOptions& options, PseudoTerminal* pty)
+    : options_(options),
+      pty_(pty),
+      device_(deviceConfig(options)),
+      injector_(options.drop_fraction, options.corrupt_fraction, options.seed),
+      delay_(static_cast<std::uint64_t>(options.delay_ms) * 1000) {}
+
+ExitReason EmulatorLoop::run(const volatile std::sig_atomic_t& stop) {
+  start_ns_ = monotonicNs();
+  std::int64_t next = start_ns_;
+  for (;;) {
+    const std::int64_t now = monotonicNs();
+    t_exit_s_ = static_cast<double>(now - start_ns_) * 1e-9;
+    if (stop) return ExitReason::kSignal;
+    if (const auto reason = due(t_exit_s_)) return *reason;
+    const auto now_us = static_cast<std::uint64_t>((now - start_ns_) / 1000);
+    if (!readInput(now_us)) return ExitReason::kIoError;
+    tick(now_us);
+    next += kPeriodNs;
+    const std::int64_t late = monotonicNs() - next;
+    counters_.max_late_us = std::max(counters_.max_late_us, late / 1000);
+    if (late > kMaxLateNs) {  // starved: restart the schedule, no burst
+      next = monotonicNs();
+      ++counters_.overruns;
+    }
+    const timespec deadline = toTimespec(next);
+    ::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &deadline, nullptr);  // EINTR: re-check stop
+  }
+}
+
+std::optional<ExitReason> EmulatorLoop::due(double t_s) {
+  if (options_.disconnect_after_s && t_s >= *options_.disconnect_after_s) {
+    pty_->close();
+    disconnect_ns_ = monotonicNs();
+    return ExitReason::kDisconnect;
+  }
+  if (options_.duration_s && t_s >= *options_.duration_s) return ExitReason::kDuration;
+  silent_ = options_.stop_answering_after_s && t_s >= *options_.stop_answering_after_s;
+  return std::nullopt;
+}
+
+void EmulatorLoop::tick(std::uint64_t now_us) {
+  replies_.clear();
+  const auto sensor = device_.tick(now_us, kPeriodNs * 1e-9, &replies_);
+  for (const auto& reply : replies_) emit(reply, now_us);
+  if (sensor) emit(*sensor, now_us);
+  flushOutput(now_us);
+}
+
+bool EmulatorLoop::readInput(std::uint64_t now_us) {
+  std::uint8_t buffer[4096];
+  for (;;) {
+    const ssize_t n = ::read(pty_->master(), buffer, sizeof buffer);
+    if (n < 0 && (errno == EAGAIN || errno == EINTR)) return true;
+    if (n <= 0) {
+      io_error_ = std::string("read from the pty master failed: ") + std::strerror(errno);
+      return false;
+    }
+    decode(std::span<const std::uint8_t>(buffer, static_cast<std::size_t>(n)), now_us);
+  }
+}
+
+void EmulatorLoop::decode(std::span<const std::uint8_t> input, std::uint64_t now_us) {
+  protocol::Frame frame;
+  for (;;) {
+    const std::uint64_t unknown_before = decoder_.stats().unknown_types;
+    const bool complete = decoder_.next(input, &frame);
+    replies_.clear();
+    if (decoder_.stats().unknown_types != unknown_before)
+      device_.receiveUnknownType(decoder_.stats().last_unknown_type, now_us, &replies_);
+    if (complete) device_.receive(frame, now_us, &replies_);
+    for (const auto& reply : replies_) emit(reply, now_us);
+    if (!complete) return;
+  }
+}
+
+void EmulatorLoop::emit(const protocol::Frame& frame, std::uint64_t now_us) {
+  const bool sensor = std::holds_alternative<protocol::SensorDataFrame>(frame);
+  counters_.sensor_generated += sensor;
+  if (silent_) {
+    counters_.sensor_silenced += sensor;
+    return;
+  }
+  protocol::WireBuffer wire{};
+  const std::size_t n = protocol::encodeFrame(frame, wire);
+  if (sensor && injector_.apply(std::span(wire.data(), n)) == FrameFate::kDrop) return;
+  if (tx_.size() > kMaxBacklogBytes) {  // drop whole frames rather than tear one
+    counters_.sensor_overflow += sensor;
+    return;
+  }
+  (sensor ? counters_.sensor_sent : counters_.other_sent) += 1;
+  if (options_.delay_ms == 0) {
+    tx_.insert(tx_.end(), wire.begin(), wire.begin() + static_cast<std::ptrdiff_t>(n));
+  } else {
+    delay_.push(now_us, wire.data(), n);
+  }
+}
+
+void EmulatorLoop::flushOutput(std::uint64_t now_us) {
+  delay_.popDue(now_us, &tx_);
+  while (!tx_.empty()) {
+    const ssize_t n = ::write(pty_->master(), tx_.data(), tx_.size());
+    if (n <= 0) return;  // EAGAIN: the host is not reading; keep the backlog
+    tx_.erase(tx_.begin(), tx_.begin() + n);
+  }
+}
+
+std::string EmulatorLoop::summaryJson(ExitReason reason) const {
+  static constexpr const char* kReasons[] = {"duration", "disconnect", "signal", "io_error"};
+  const DeviceCounters& d = device_.counters();
+  const InjectedCounts& inj = injector_.counts();
+  const protocol::DecoderStats& rx = decoder_.stats();
+  std::ostringstream os;
+  os << "{\"exit\":\"" << kReasons[static_cast<int>(reason)] << "\",\"t_exit_s\":" << t_exit_s_
+     << ",\"sensor_generated\":" << counters_.sensor_generated
+     << ",\"sensor_sent\":" << counters_.sensor_sent << ",\"sensor_dropped\":" << inj.dropped
+     << ",\"sensor_corrupted\":" << inj.corrupted
+     << ",\"sensor_overflow\":" << counters_.sensor_overflow
+     << ",\"sensor_silenced\":" << counters_.sensor_silenced
+     << ",\"sensor_delayed_at_exit\":" << delay_.pending()
+     << ",\"other_sent\":" << counters_.other_sent << ",\"hellos\":" << d.hellos
+     << ",\"commands_applied\":" << d.commands_applied << ",\"commands_lost\":" << d.commands_lost
+     << ",\"commands_repeated\":" << d.commands_repeated << ",\"heartbeats\":" << d.heartbeats
+     << ",\"host_frames_received\":" << rx.frames << ",\"host_frames_corrupted\":" << rx.corrupted
+     << ",\"watchdog_trips\":" << d.watchdog_trips << ",\"faults_sent\":" << d.faults_sent
+     << ",\"overruns\":" << counters_.overruns << ",\"max_late_us\":" << counters_.max_late_us
+     << ",\"realtime\":" << (realtime_ ? "true" : "false");
+  if (disconnect_ns_ != 0) os << ",\"disconnect_monotonic_ns\":" << disconnect_ns_;
+  os << "}";
+  return os.str();
+}
+
+}  // namespace cranelab::emulator

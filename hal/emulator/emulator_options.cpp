@@ -1,0 +1,136 @@
+#include "emulator_options.h"
+
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <string_view>
+
+namespace cranelab::emulator {
+namespace {
+
+bool parseDouble(std::string_view text, double* out) {
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, *out);
+  return ec == std::errc() && ptr == end && std::isfinite(*out);
+}
+
+template <class Int>
+bool parseInt(std::string_view text, Int* out) {
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, *out);
+  return ec == std::errc() && ptr == end;
+}
+
+// Each option: its expected form (for the error message) and a parser that
+// returns false when the value does not fit that form.
+struct OptionSpec {
+  const char* form;
+  std::function<bool(std::string_view, EmulatorOptions*)> apply;
+};
+
+bool fraction(std::string_view v, double* out) {
+  return parseDouble(v, out) && *out >= 0 && *out <= 1;
+}
+bool positiveSeconds(std::string_view v, std::optional<double>* out) {
+  double s = 0;
+  if (!parseDouble(v, &s) || s <= 0) return false;
+  *out = s;
+  return true;
+}
+
+const std::map<std::string_view, OptionSpec>& specs() {
+  static const std::map<std::string_view, OptionSpec> kSpecs{
+      {"--drop-fraction",
+       {"a number in [0, 1]", [](auto v, auto* o) { return fraction(v, &o->drop_fraction); }}},
+      {"--corrupt-fraction",
+       {"a number in [0, 1]", [](auto v, auto* o) { return fraction(v, &o->corrupt_fraction); }}},
+      {"--delay-ms",
+       {"an integer number of milliseconds in [0, 10000]",
+        [](auto v, auto* o) {
+          return parseInt(v, &o->delay_ms) && o->delay_ms >= 0 && o->delay_ms <= 10000;
+        }}},
+      {"--disconnect-after",
+       {"a positive number of seconds",
+        [](auto v, auto* o) { return positiveSeconds(v, &o->disconnect_after_s); }}},
+      {"--stop-answering-after",
+       {"a positive number of seconds",
+        [](auto v, auto* o) { return positiveSeconds(v, &o->stop_answering_after_s); }}},
+      {"--duration",
+       {"a positive number of seconds",
+        [](auto v, auto* o) { return positiveSeconds(v, &o->duration_s); }}},
+      {"--seed", {"a non-negative integer", [](auto v, auto* o) { return parseInt(v, &o->seed); }}},
+      {"--x0",
+       {"a trolley position in metres, e.g. 0.1",
+        [](auto v, auto* o) { return parseDouble(v, &o->x0_m); }}},
+      {"--model",
+       {"'paper' or 'lagrange'", [](auto v, auto* o) { return parseModelKind(v, &o->model); }}},
+      {"--protocol-version",
+       {"an integer in [1, 65535]",
+        [](auto v, auto* o) {
+          return parseInt(v, &o->protocol_version) && o->protocol_version > 0;
+        }}},
+      {"--link",
+       {"a file path",
+        [](auto v, auto* o) {
+          o->link_path = v;
+          return !v.empty();
+        }}},
+  };
+  return kSpecs;
+}
+
+std::string applyOption(std::string_view name, std::string_view value, EmulatorOptions* out) {
+  const auto it = specs().find(name);
+  if (it == specs().end()) return "unknown option '" + std::string(name) + "' (see --help)";
+  if (!it->second.apply(value, out))
+    return std::string(name) + " expects " + it->second.form + ", got '" + std::string(value) + "'";
+  return {};
+}
+
+}  // namespace
+
+std::string parseEmulatorOptions(int argc, const char* const* argv, EmulatorOptions* out) {
+  for (int i = 1; i < argc; ++i) {
+    std::string_view arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      out->help = true;
+      continue;
+    }
+    std::string_view name = arg, value;
+    if (const auto eq = arg.find('='); eq != std::string_view::npos) {
+      name = arg.substr(0, eq);
+      value = arg.substr(eq + 1);
+    } else if (specs().count(name) && i + 1 < argc) {
+      value = argv[++i];
+    } else if (specs().count(name)) {
+      return std::string(name) + " expects " + specs().at(name).form + ", got nothing";
+    }
+    if (std::string error = applyOption(name, value, out); !error.empty()) return error;
+  }
+  if (out->drop_fraction + out->corrupt_fraction > 1.0)
+    return "--drop-fraction plus --corrupt-fraction must not exceed 1";
+  return {};
+}
+
+const char* emulatorUsage() {
+  return R"(Usage: cranelab-emulator [options]
+Plays the crane's side of the CraneLab serial protocol (docs/serial-protocol.md) on a
+pseudo-terminal at 1 kHz, with the simulated crane behind it. Prints the pty's slave
+path as the first line of stdout, and one JSON line of frame counts on exit.
+
+  --drop-fraction F          drop this fraction of sensor frames (0..1, default 0)
+  --corrupt-fraction F       damage one byte of this fraction of sensor frames (0..1)
+  --delay-ms N               delay everything the device sends by N ms (default 0)
+  --disconnect-after S       close the pty after S seconds and exit (a pulled cable)
+  --stop-answering-after S   after S seconds keep the pty open but send nothing
+  --duration S               exit after S seconds (default: run until SIGINT/SIGTERM)
+  --seed N                   seed of the fault injection (default 1)
+  --x0 M                     initial trolley position in metres (default 0)
+  --model paper|lagrange     plant model (default paper)
+  --protocol-version N       announce another protocol version (for tests)
+  --link PATH                also make PATH a symlink to the pty slave
+)";
+}
+
+}  // namespace cranelab::emulator

@@ -1,0 +1,33 @@
+#pragma once
+// Command line of cranelab-emulator.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "dynamics/plant_model.h"
+
+namespace cranelab::emulator {
+
+struct EmulatorOptions {
+  double drop_fraction = 0.0;                    ///< of sensor frames, not sent at all
+  double corrupt_fraction = 0.0;                 ///< of sensor frames, sent with one byte damaged
+  int delay_ms = 0;                              ///< added latency of everything the device sends
+  std::optional<double> disconnect_after_s;      ///< close the pty master and exit
+  std::optional<double> stop_answering_after_s;  ///< keep the pty open, send nothing
+  std::optional<double> duration_s;              ///< exit normally after this time
+  std::uint64_t seed = 1;
+  double x0_m = 0.0;
+  ModelKind model = ModelKind::kPaper;
+  std::uint16_t protocol_version = 0;  ///< 0: the protocol's own (a test hook for mismatches)
+  std::string link_path;               ///< if set, a symlink to the pty slave
+  bool help = false;
+};
+
+/// Parses argv. Returns an empty string on success, otherwise a message naming
+/// the option and the expected form.
+std::string parseEmulatorOptions(int argc, const char* const* argv, EmulatorOptions* out);
+
+/// The --help text.
+const char* emulatorUsage();
+
+}  // namespace cranelab::emulator

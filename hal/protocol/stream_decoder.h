@@ -1,0 +1,46 @@
+#pragma once
+// Turns a byte stream of arbitrary chunks into frames. Bytes are collected up to
+// the next 0x00 delimiter, then un-stuffed and checked; anything that fails (a
+// bad CRC, a torn or overlong frame, garbage between frames) is counted and
+// dropped, and decoding starts afresh after that delimiter: resynchronisation is
+// automatic. Fixed buffers, no allocation: usable on a device as well.
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include "frames.h"
+
+namespace cranelab::protocol {
+
+struct DecoderStats {
+  std::uint64_t frames = 0;     ///< valid frames decoded
+  std::uint64_t corrupted = 0;  ///< rejected frames of every kind below
+  std::uint64_t crc_errors = 0;
+  std::uint64_t framing_errors = 0;    ///< COBS errors, wrong lengths, overlong frames
+  std::uint64_t unknown_types = 0;     ///< valid CRC but unknown type (newer peer?)
+  std::uint8_t last_unknown_type = 0;  ///< the type byte of the last of those
+};
+
+class StreamDecoder {
+ public:
+  /// Consumes bytes from the front of `input` until a valid frame is complete
+  /// (returns true and sets *out) or `input` is used up (returns false; a partial
+  /// frame is kept for the next call). Call in a loop until it returns false.
+  bool next(std::span<const std::uint8_t>& input, Frame* out);
+
+  const DecoderStats& stats() const { return stats_; }
+  /// Forgets a partial frame, e.g. after the port was reopened.
+  void reset();
+
+ private:
+  bool finishFrame(Frame* out);
+  DecodeError decodeBuffered(Frame* out);
+  void reject(DecodeError error);
+
+  std::array<std::uint8_t, kMaxEncodedFrame> buffer_{};
+  std::size_t size_ = 0;
+  bool overflow_ = false;  ///< the current frame is too long: skip to the next 0x00
+  DecoderStats stats_;
+};
+
+}  // namespace cranelab::protocol

@@ -1,0 +1,176 @@
+#include "serial_backend.h"
+
+#include <QThread>
+#include <chrono>
+#include <thread>
+
+#include "protocol/frames.h"
+#include "serial_port_worker.h"
+
+namespace cranelab {
+
+SerialBackend::SerialBackend(SerialBackendConfig config)
+    : config_(std::move(config)),
+      name_("serial:" + config_.port),
+      shared_(std::make_shared<SerialLinkShared>()) {}
+
+SerialBackend::~SerialBackend() {
+  cleanup();
+}
+
+HwResult SerialBackend::configure() {
+  if (configured_) return HwResult::error("configure() called twice; call cleanup() first");
+  if (!shared_->wakeup.valid()) return HwResult::error("cannot create an eventfd for " + name_);
+  thread_ = std::make_unique<QThread>();
+  thread_->setObjectName("serial-port");
+  worker_ = new SerialPortWorker(shared_, config_);
+  worker_->moveToThread(thread_.get());
+  // The worker dies on its own thread once its event loop has ended.
+  QObject::connect(thread_.get(), &QThread::finished, worker_, &QObject::deleteLater);
+  shared_->setState(LinkState::kHandshaking, "starting");
+  thread_->start(QThread::TimeCriticalPriority);
+  QMetaObject::invokeMethod(worker_, &SerialPortWorker::start, Qt::QueuedConnection);
+  const HwResult result = waitForHandshake();
+  if (!result.ok()) {
+    stopPortThread();
+    return result;
+  }
+  configured_ = true;
+  link_up_ = false;
+  return HwResult::okay();
+}
+
+HwResult SerialBackend::waitForHandshake() {
+  using namespace std::chrono;
+  // The worker decides about the handshake itself; this bound only covers a port
+  // thread that does not get to run at all.
+  const auto deadline = steady_clock::now() + milliseconds(config_.handshake_timeout_ms + 2000);
+  while (steady_clock::now() < deadline) {
+    const LinkState state = linkState();
+    if (state == LinkState::kConnected) return HwResult::okay();
+    if (state == LinkState::kFailed) return HwResult::error(linkReason());
+    std::this_thread::sleep_for(milliseconds(1));
+  }
+  return HwResult::error("serial port " + config_.port + ": the port thread did not respond");
+}
+
+HwResult SerialBackend::activate() {
+  if (!configured_) return HwResult::error("activate() before configure() on " + name_);
+  if (linkState() != LinkState::kConnected) return linkError();
+  active_ = true;
+  return HwResult::okay();
+}
+
+HwResult SerialBackend::deactivate() {
+  if (active_) queueCommand(ActuatorCommand{});
+  active_ = false;
+  return HwResult::okay();
+}
+
+HwResult SerialBackend::cleanup() {
+  deactivate();
+  stopPortThread();
+  configured_ = false;
+  return HwResult::okay();
+}
+
+void SerialBackend::stopPortThread() {
+  if (!thread_) return;
+  QMetaObject::invokeMethod(worker_, &SerialPortWorker::shutdown, Qt::QueuedConnection);
+  if (!thread_->wait(QDeadlineTimer(config_.shutdown_timeout_ms))) {
+    thread_->quit();
+    if (!thread_->wait(QDeadlineTimer(config_.shutdown_timeout_ms))) {
+      // Never terminate(): a thread killed inside I/O can leave the port locked.
+      // Leak the thread (and with it the worker) instead; shared_ stays valid.
+      qWarning("SerialBackend: the port thread of %s did not stop", config_.port.c_str());
+      (void)thread_.release();
+      worker_ = nullptr;
+      return;
+    }
+  }
+  thread_.reset();
+  worker_ = nullptr;  // deleted by deleteLater when the thread finished
+  // Nothing of this session may leak into the next configure(): no stale sensor
+  // frame reported as fresh, no old command sent. Safe: the port thread has ended.
+  QueuedCommand stale;
+  while (shared_->commands.pop(&stale)) {
+  }
+  shared_->sensor.take();
+  shared_->state.store(LinkState::kIdle, std::memory_order_release);
+}
+
+HwResult SerialBackend::read(double t, double, SensorFrame* out) {
+  if (!configured_) return HwResult::error("read() before configure() on " + name_);
+  if (linkState() != LinkState::kConnected) {
+    link_up_ = false;
+    return linkError();
+  }
+  const bool fresh = shared_->sensor.take();
+  *out = shared_->sensor.front();
+  out->fresh = fresh;
+  if (fresh || !link_up_) {
+    // After configure() or a reconnect, the silence is counted from this read().
+    last_fresh_t_ = t;
+    link_up_ = true;
+    return HwResult::okay();
+  }
+  const double silence = t - last_fresh_t_;
+  if (config_.stale_timeout_s > 0 && silence > config_.stale_timeout_s) return staleError(silence);
+  return HwResult::okay();
+}
+
+HwResult SerialBackend::write(double, double, const ActuatorCommand& command) {
+  if (!active_) return HwResult::error("write() while " + name_ + " is not active");
+  if (linkState() != LinkState::kConnected) return linkError();
+  queueCommand(command);
+  return HwResult::okay();
+}
+
+void SerialBackend::queueCommand(const ActuatorCommand& command) {
+  const QueuedCommand queued{command_sequence_++, protocol::dutyToWire(command.duty[0]),
+                             protocol::dutyToWire(command.duty[1])};
+  // A full ring means the port thread has not run for 64 ms: the command is
+  // dropped (counted by the ring) and the device's watchdog takes over.
+  if (shared_->commands.push(queued)) shared_->wakeup.signal();
+}
+
+LinkCounters SerialBackend::counters() const {
+  LinkCounters c;
+  c.frames_received = shared_->frames_received.load(std::memory_order_relaxed);
+  c.frames_lost = shared_->frames_lost.load(std::memory_order_relaxed);
+  c.frames_repeated = shared_->frames_repeated.load(std::memory_order_relaxed);
+  c.frames_corrupted = shared_->frames_corrupted.load(std::memory_order_relaxed);
+  c.frames_sent = shared_->frames_sent.load(std::memory_order_relaxed);
+  return c;
+}
+
+std::string SerialBackend::linkReason() const {
+  std::lock_guard<std::mutex> lock(shared_->reason_mutex);
+  return shared_->reason;
+}
+
+std::uint64_t SerialBackend::commandsDropped() const {
+  return shared_->commands.dropped() + shared_->commands_dropped.load(std::memory_order_relaxed);
+}
+
+std::uint64_t SerialBackend::faultsReceived() const {
+  return shared_->faults_received.load(std::memory_order_relaxed);
+}
+
+std::uint16_t SerialBackend::lastFaultCode() const {
+  return shared_->last_fault_code.load(std::memory_order_relaxed);
+}
+
+HwResult SerialBackend::linkError() const {
+  std::unique_lock<std::mutex> lock(shared_->reason_mutex, std::try_to_lock);
+  if (lock.owns_lock() && !shared_->reason.empty()) return HwResult::error(shared_->reason);
+  return HwResult::error("serial port " + config_.port + " is not connected");
+}
+
+HwResult SerialBackend::staleError(double silence_s) const {
+  return HwResult::error("serial port " + config_.port + ": no sensor frame for " +
+                         std::to_string(static_cast<int>(silence_s * 1000)) +
+                         " ms (the device stopped answering)");
+}
+
+}  // namespace cranelab

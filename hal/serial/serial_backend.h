@@ -1,0 +1,78 @@
+#pragma once
+// The real crane behind the hardware interface: the serial protocol of
+// docs/serial-protocol.md over a serial port (or a pty, for cranelab-emulator).
+//
+// Threads. The control loop calls read()/write() every 1 ms from its real-time
+// thread; they never block, allocate or take a lock that I/O holds: read() takes
+// the newest sensor frame from a wait-free triple buffer, write() pushes into a
+// lock-free SPSC ring and pokes an eventfd. A port thread (SerialPortWorker on a
+// QThread) owns the QSerialPort and does all I/O. The lifecycle calls (configure,
+// activate, deactivate, cleanup) come from one non-real-time thread, not while the
+// loop runs read()/write(); configure() and cleanup() wait, with a bound, for the
+// port thread. counters(), linkState() and linkReason() are safe from any thread.
+//
+// Errors. read() returns kError with a reason while the link is down ("serial port
+// /dev/pts/3 disconnected: ...") and when no sensor frame came for
+// stale_timeout_s; the port thread keeps reopening the port every 500 ms, so read()
+// returns kOk again once the device is back. Error paths may allocate.
+#include <QtGlobal>
+#include <memory>
+#include <string>
+
+#include "runtime/hardware_interface.h"
+#include "serial_backend_config.h"
+#include "serial_link_shared.h"
+
+QT_FORWARD_DECLARE_CLASS(QThread)
+
+namespace cranelab {
+
+class SerialPortWorker;
+
+class SerialBackend final : public HardwareInterface {
+ public:
+  explicit SerialBackend(SerialBackendConfig config);
+  ~SerialBackend() override;
+
+  /// Opens the port and runs the version handshake (bounded by handshake_timeout_ms).
+  HwResult configure() override;
+  HwResult activate() override;
+  /// Sends a zero command (the device stops at once instead of after its watchdog).
+  HwResult deactivate() override;
+  HwResult cleanup() override;
+  HwResult read(double t, double dt, SensorFrame* out) override;
+  HwResult write(double t, double dt, const ActuatorCommand& command) override;
+  std::string name() const override { return name_; }
+  LinkCounters counters() const override;
+
+  /// Any thread: where the link stands, and why it is not connected.
+  LinkState linkState() const { return shared_->state.load(std::memory_order_acquire); }
+  std::string linkReason() const;
+  /// Any thread: commands never sent, because the queue to the port thread was full
+  /// (it did not run for 64 ms) or the port did not drain its write backlog.
+  std::uint64_t commandsDropped() const;
+  /// Any thread: Fault frames from the device, and the code of the last one.
+  std::uint64_t faultsReceived() const;
+  std::uint16_t lastFaultCode() const;
+
+ private:
+  HwResult waitForHandshake();
+  /// The link's reason as an error; never waits (falls back to a generic text).
+  HwResult linkError() const;
+  HwResult staleError(double silence_s) const;
+  void queueCommand(const ActuatorCommand& command);
+  void stopPortThread();
+
+  SerialBackendConfig config_;
+  std::string name_;
+  std::shared_ptr<SerialLinkShared> shared_;
+  std::unique_ptr<QThread> thread_;
+  SerialPortWorker* worker_ = nullptr;  ///< lives on thread_, deleted there
+  bool configured_ = false;
+  bool active_ = false;
+  std::uint32_t command_sequence_ = 0;  ///< loop thread
+  bool link_up_ = false;                ///< loop thread: connected at the last read()
+  double last_fresh_t_ = 0.0;           ///< loop time of the last fresh frame
+};
+
+}  // namespace cranelab

@@ -1,0 +1,63 @@
+#pragma once
+// What the control-loop side (SerialBackend) and the port thread (SerialPortWorker)
+// share. Owned by a shared_ptr held by both, so neither outlives the other's data
+// whatever the shutdown order. Every member is either atomic, single-writer/
+// single-reader lock-free, or a mutex the port thread holds only to copy a string.
+#include <atomic>
+#include <cstdint>
+#include <mutex>
+#include <string>
+
+#include "latest_value.h"
+#include "runtime/hardware_interface.h"
+#include "runtime/spsc_ring.h"
+#include "wakeup_event.h"
+
+namespace cranelab {
+
+enum class LinkState : int {
+  kIdle,         ///< port thread not started
+  kHandshaking,  ///< port open, waiting for the HelloAck (configure() is waiting)
+  kConnected,    ///< sensor frames flow
+  kFailed,       ///< configure() failed: cannot open, no answer, wrong version
+  kLost,         ///< was connected; port closed, reopening every 500 ms
+};
+
+/// A command as the loop queues it; the port thread encodes it.
+struct QueuedCommand {
+  std::uint32_t sequence = 0;
+  std::int16_t duty_x = 0;
+  std::int16_t duty_theta = 0;
+};
+
+struct SerialLinkShared {
+  std::atomic<LinkState> state{LinkState::kIdle};
+  LatestValue<SensorFrame> sensor;       ///< port thread -> loop
+  SpscRing<QueuedCommand> commands{64};  ///< loop -> port thread (64 ms of commands)
+  WakeupEvent wakeup;                    ///< loop -> port thread: commands waiting
+
+  // Counters, written by the port thread only (relaxed: a snapshot need not be exact).
+  std::atomic<std::uint64_t> frames_received{0};
+  std::atomic<std::uint64_t> frames_lost{0};
+  std::atomic<std::uint64_t> frames_repeated{0};
+  std::atomic<std::uint64_t> frames_corrupted{0};
+  std::atomic<std::uint64_t> frames_sent{0};
+  std::atomic<std::uint64_t> commands_dropped{0};  ///< write backlog full
+  std::atomic<std::uint64_t> faults_received{0};
+  std::atomic<std::uint16_t> last_fault_code{0};
+
+  /// Why the link is not connected; written under the mutex by the port thread.
+  /// The loop only try_locks it (see SerialBackend::linkError()).
+  mutable std::mutex reason_mutex;
+  std::string reason;
+
+  void setState(LinkState s, std::string why) {
+    {
+      std::lock_guard<std::mutex> lock(reason_mutex);
+      reason = std::move(why);
+    }
+    state.store(s, std::memory_order_release);
+  }
+};
+
+}  // namespace cranelab

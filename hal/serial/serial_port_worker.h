@@ -1,0 +1,72 @@
+#pragma once
+// The port thread's object: owns the QSerialPort and everything that touches it
+// (the pattern of QGroundControl's SerialLink worker). It lives on its own QThread;
+// SerialBackend reaches it only through queued invocations (start, shutdown) and
+// the lock-free structures of SerialLinkShared. It decodes the byte stream,
+// publishes sensor frames, sends queued commands, runs the version handshake, and
+// after a read/resource error closes the port at once (Qt repeats such errors in
+// a tight loop while the port stays open) and tries to reopen it periodically.
+#include <QElapsedTimer>
+#include <QObject>
+#include <QSerialPort>
+#include <memory>
+
+#include "protocol/frames.h"
+#include "protocol/link_statistics.h"
+#include "protocol/stream_decoder.h"
+#include "serial_backend_config.h"
+#include "serial_link_shared.h"
+
+class QSocketNotifier;
+class QTimer;
+
+namespace cranelab {
+
+class SerialPortWorker : public QObject {
+  Q_OBJECT
+
+ public:
+  SerialPortWorker(std::shared_ptr<SerialLinkShared> shared, SerialBackendConfig config);
+  ~SerialPortWorker() override;
+
+ public slots:
+  /// Opens the port and starts the handshake; a failure here is final (kFailed).
+  void start();
+  /// Closes the port and ends the port thread's event loop.
+  void shutdown();
+
+ private:
+  void createMembers();
+  QString openPort();
+  void beginHandshake();
+  void onHandshakeTimer();
+  void onReconnectTimer();
+  void onHeartbeatTimer();
+  void onReadyRead();
+  void onError(QSerialPort::SerialPortError error);
+  void onWakeup();
+  void handleFrame(const protocol::Frame& frame);
+  void onHelloAck(const protocol::HelloAckFrame& ack);
+  void onSensor(const protocol::SensorDataFrame& frame);
+  void send(const protocol::Frame& frame);
+  /// The link failed: before it was ever up (configure fails) or after (reconnect).
+  void fail(const std::string& reason);
+  std::string portText() const;
+  void publishCounters();
+
+  std::shared_ptr<SerialLinkShared> shared_;
+  SerialBackendConfig config_;
+  QSerialPort* port_ = nullptr;  // children of this object, created on the port thread
+  QTimer* handshake_timer_ = nullptr;
+  QTimer* reconnect_timer_ = nullptr;
+  QTimer* heartbeat_timer_ = nullptr;
+  QSocketNotifier* wakeup_notifier_ = nullptr;
+  protocol::StreamDecoder decoder_;
+  protocol::LinkStatistics sensor_stats_;
+  bool was_connected_ = false;  ///< once up, failures lead to reconnecting
+  QElapsedTimer handshake_clock_;
+  QElapsedTimer since_sent_;
+  std::uint32_t heartbeat_sequence_ = 0;
+};
+
+}  // namespace cranelab

@@ -1,0 +1,90 @@
+#include "sim/simulator_backend.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cranelab {
+namespace {
+PlantConfig plantConfig(const SimulatorConfig& config, ActuatorMode mode) {
+  return {config.model, config.friction, mode};
+}
+}  // namespace
+
+CraneParameters SimulatorBackend::simulatedParameters(const SimulatorConfig& config) {
+  CraneParameters p = config.params;
+  p.payload_mass_kg *= config.payload_mass_scale;
+  p.payload_inertia_kgm2 *= config.payload_mass_scale;
+  return p;
+}
+
+SimulatorBackend::SimulatorBackend(const SimulatorConfig& config)
+    : config_(config),
+      driven_(plantConfig(config, ActuatorMode::kPwm), simulatedParameters(config)),
+      coasting_(plantConfig(config, ActuatorMode::kIdeal), simulatedParameters(config)),
+      sensors_(config.sensors),
+      state_(config.initial) {}
+
+HwResult SimulatorBackend::configure() {
+  if (!(config_.payload_mass_scale > 0.0)) return HwResult::error("payload mass scale must be > 0");
+  state_ = config_.initial;
+  sensors_.reset(state_.q);
+  active_ = false;
+  sequence_ = 0;
+  return HwResult::okay();
+}
+
+HwResult SimulatorBackend::activate() {
+  active_ = true;
+  return HwResult::okay();
+}
+
+HwResult SimulatorBackend::deactivate() {
+  active_ = false;
+  return HwResult::okay();
+}
+
+HwResult SimulatorBackend::cleanup() {
+  active_ = false;
+  return HwResult::okay();
+}
+
+HwResult SimulatorBackend::read(double t, double, SensorFrame* out) {
+  if (!state_.q.allFinite() || !state_.qd.allFinite())
+    return HwResult::error("simulated state became non-finite (the simulation diverged)");
+  out->q = config_.ideal_sensing ? state_.q : sensors_.reported();
+  out->flags = limitSwitchFlags();
+  out->device_time_us = static_cast<std::uint64_t>(std::llround(std::max(t, 0.0) * 1e6));
+  out->sequence = ++sequence_;
+  out->fresh = true;  // lock-step: every step has a new frame
+  return HwResult::okay();
+}
+
+HwResult SimulatorBackend::write(double, double dt, const ActuatorCommand& command) {
+  applyPendingImpulses();
+  HeldInput input;  // coasting: zero force in ideal mode
+  if (active_) input.duty = command.duty.cwiseMax(-1.0).cwiseMin(1.0);
+  if (dt > 0.0) state_ = (active_ ? driven_ : coasting_).step(state_, input, dt);
+  sensors_.sample(state_.q);
+  return HwResult::okay();
+}
+
+void SimulatorBackend::requestSwingImpulse(Coord axis, double delta_rad_per_s) {
+  if (axis == kAlpha) pending_alpha_rate_.fetch_add(delta_rad_per_s, std::memory_order_relaxed);
+  if (axis == kBeta) pending_beta_rate_.fetch_add(delta_rad_per_s, std::memory_order_relaxed);
+}
+
+void SimulatorBackend::applyPendingImpulses() {
+  state_.qd[kAlpha] += pending_alpha_rate_.exchange(0.0, std::memory_order_relaxed);
+  state_.qd[kBeta] += pending_beta_rate_.exchange(0.0, std::memory_order_relaxed);
+}
+
+std::uint32_t SimulatorBackend::limitSwitchFlags() const {
+  std::uint32_t flags = 0;
+  if (state_.q[kX] <= config_.x_limit_switch_m[0]) flags |= kLimitXMin;
+  if (state_.q[kX] >= config_.x_limit_switch_m[1]) flags |= kLimitXMax;
+  if (state_.q[kTheta] <= config_.theta_limit_switch_rad[0]) flags |= kLimitThetaMin;
+  if (state_.q[kTheta] >= config_.theta_limit_switch_rad[1]) flags |= kLimitThetaMax;
+  return flags;
+}
+
+}  // namespace cranelab

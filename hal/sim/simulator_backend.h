@@ -1,0 +1,82 @@
+#pragma once
+// The simulated crane behind the hardware interface, in lock-step with the loop:
+// each write() holds the duty and advances the core's Plant (PWM drives, RK4) by
+// the step length dt; each read() reports the encoders for the state reached.
+//
+// Model mismatch for robustness studies: friction on/off and a payload-mass scale
+// (mass and payload inertia scaled together) apply to the simulated plant only,
+// never to the controller's nominal model. Sensing: quantisation, seeded Gaussian
+// noise and a transport delay (sensor_model.h), or "ideal sensing" (exact positions
+// now) with the true velocities offered as a VelocitySource, so that the loop can
+// bypass its estimator (LoopConfig::velocity_source = &backend).
+//
+// Deactivated drives coast: the amplifier is off, so no back-EMF braking either,
+// only friction. Limit switches close at the configured positions (defaults outside
+// the software travel limits). A swing impulse (a sudden change of alpha' or beta',
+// as if the payload were struck) may be requested from any thread; it is applied at
+// the next write().
+//
+// Threads: every HardwareInterface call and trueState() from the loop's thread (or
+// before launch / after shutdown); requestSwingImpulse() from any thread.
+#include <atomic>
+#include <limits>
+#include <string>
+
+#include "runtime/hardware_interface.h"
+#include "runtime/velocity_source.h"
+#include "sim/plant.h"
+#include "sim/sensor_model.h"
+
+namespace cranelab {
+
+struct SimulatorConfig {
+  CraneParameters params;
+  ModelKind model = ModelKind::kPaper;
+  bool friction = true;
+  double payload_mass_scale = 1.0;  ///< simulated payload = scale x the nominal one
+  CraneState initial;
+  SensorModelConfig sensors;
+  bool ideal_sensing = false;  ///< exact, undelayed positions; velocities() is the truth
+  /// Positions at which the limit switches close [min, max]; +-inf for none.
+  Vec2 x_limit_switch_m{-0.01, 0.60};
+  Vec2 theta_limit_switch_rad{-std::numeric_limits<double>::infinity(),
+                              std::numeric_limits<double>::infinity()};
+};
+
+class SimulatorBackend final : public HardwareInterface, public VelocitySource {
+ public:
+  explicit SimulatorBackend(const SimulatorConfig& config);
+
+  HwResult configure() override;
+  HwResult activate() override;
+  HwResult deactivate() override;
+  HwResult cleanup() override;
+  HwResult read(double t, double dt, SensorFrame* out) override;
+  HwResult write(double t, double dt, const ActuatorCommand& command) override;
+  std::string name() const override { return "simulator"; }
+
+  /// The true velocities of the simulated state (VelocitySource).
+  Vec4 velocities() const override { return state_.qd; }
+  /// Any thread: adds delta (rad/s) to alpha' (axis kAlpha) or beta' (kBeta) at the
+  /// next write(). Other axes are ignored.
+  void requestSwingImpulse(Coord axis, double delta_rad_per_s);
+  /// The true simulated state (loop thread, or while the loop is not running).
+  const CraneState& trueState() const { return state_; }
+
+ private:
+  static CraneParameters simulatedParameters(const SimulatorConfig& config);
+  void applyPendingImpulses();
+  std::uint32_t limitSwitchFlags() const;
+
+  SimulatorConfig config_;
+  Plant driven_;    ///< amplifier on: force = a U - b q'
+  Plant coasting_;  ///< amplifier off: no drive force at all
+  SensorModel sensors_;
+  CraneState state_;
+  bool active_ = false;
+  std::uint32_t sequence_ = 0;
+  std::atomic<double> pending_alpha_rate_{0.0};
+  std::atomic<double> pending_beta_rate_{0.0};
+};
+
+}  // namespace cranelab

@@ -1,0 +1,335 @@
+// The serial backend against cranelab-emulator over a real pseudo-terminal:
+// handshake, frame flow, the watchdog, counters against injected faults,
+// disconnect detection, reconnection, and a device that falls silent.
+#include <gtest/gtest.h>
+#include <pty.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <QTemporaryDir>
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <thread>
+#include <vector>
+
+#include "emulator_process.h"
+#include "serial/serial_backend.h"
+
+namespace cranelab {
+namespace {
+
+using testing::counter;
+using testing::EmulatorProcess;
+using Clock = std::chrono::steady_clock;
+
+SerialBackendConfig configFor(const std::string& path) {
+  SerialBackendConfig config;
+  config.port = path;
+  return config;
+}
+
+/// For tests about something else than silence: a shared 2-core test machine can
+/// stall a process for ~100 ms, which the default 100 ms stale timeout would report.
+SerialBackendConfig tolerantConfigFor(const std::string& path) {
+  SerialBackendConfig config = configFor(path);
+  config.stale_timeout_s = 1.0;
+  return config;
+}
+
+/// One step of a 1 kHz loop as the control loop would run it.
+struct Step {
+  double t = 0.0;
+  HwResult result;
+  SensorFrame frame;
+  Clock::time_point when;
+};
+
+/// Drives read() (and write() while `duty` is set) at 1 ms on an absolute
+/// schedule until `until` returns true or `max_s` passes. Returns the steps.
+std::vector<Step> runLoop(SerialBackend& backend, double max_s,
+                          const std::function<bool(const Step&)>& until,
+                          const std::function<Vec2(double)>& duty = {}) {
+  std::vector<Step> steps;
+  steps.reserve(static_cast<std::size_t>(max_s * 1000) + 1);
+  const auto start = Clock::now();
+  auto next = start;
+  for (int k = 0; k < static_cast<int>(max_s * 1000); ++k) {
+    Step s;
+    s.t = k * 1e-3;
+    s.result = backend.read(s.t, 1e-3, &s.frame);
+    s.when = Clock::now();
+    if (duty && s.result.ok()) backend.write(s.t, 1e-3, ActuatorCommand{duty(s.t)});
+    steps.push_back(s);
+    if (until(steps.back())) break;
+    next += std::chrono::milliseconds(1);
+    // Late by more than a few periods: skip ahead as a real-time loop does, rather
+    // than catch up with a burst of back-to-back steps.
+    if (Clock::now() - next > std::chrono::milliseconds(5)) next = Clock::now();
+    std::this_thread::sleep_until(next);
+  }
+  return steps;
+}
+
+bool isError(const Step& s) {
+  return !s.result.ok();
+}
+bool never(const Step&) {
+  return false;
+}
+
+std::size_t countFresh(const std::vector<Step>& steps) {
+  return std::count_if(steps.begin(), steps.end(), [](const Step& s) { return s.frame.fresh; });
+}
+
+double msSince(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+TEST(SerialBackend, FailsClearlyWhenThePortDoesNotExist) {
+  SerialBackend backend(configFor("/dev/cranelab-no-such-port"));
+  const HwResult r = backend.configure();
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.reason.find("cannot open serial port /dev/cranelab-no-such-port"), std::string::npos)
+      << r.reason;
+  EXPECT_EQ(backend.name(), "serial:/dev/cranelab-no-such-port");
+}
+
+TEST(SerialBackend, FailsWithinTheTimeoutWhenTheDeviceDoesNotAnswer) {
+  int master = -1, slave = -1;
+  char name[256] = {};
+  ASSERT_EQ(::openpty(&master, &slave, name, nullptr, nullptr), 0);
+  SerialBackend backend(configFor(name));  // nobody answers on the master side
+  const auto start = Clock::now();
+  const HwResult r = backend.configure();
+  const double elapsed_ms = msSince(start, Clock::now());
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.reason.find("no answer to the version handshake within 500 ms"), std::string::npos)
+      << r.reason;
+  EXPECT_GE(elapsed_ms, 450.0);
+  EXPECT_LT(elapsed_ms, 1500.0);
+  ::close(master);
+  ::close(slave);
+}
+
+TEST(SerialBackend, RefusesADeviceWithAnotherProtocolVersion) {
+  EmulatorProcess emulator({"--protocol-version", "2", "--duration", "5"});
+  ASSERT_TRUE(emulator.started());
+  SerialBackend backend(configFor(emulator.ptyPath()));
+  const HwResult r = backend.configure();
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.reason.find("protocol version mismatch: host speaks 1"), std::string::npos)
+      << r.reason;
+  EXPECT_NE(r.reason.find("'cranelab-emulator 0.1.0'"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("speaks 2"), std::string::npos) << r.reason;
+}
+
+TEST(SerialBackend, LifecycleMisuseIsAnError) {
+  SerialBackend backend(configFor("/dev/null-crane"));
+  SensorFrame frame;
+  EXPECT_FALSE(backend.read(0, 1e-3, &frame).ok());
+  EXPECT_FALSE(backend.write(0, 1e-3, ActuatorCommand{}).ok());
+  EXPECT_FALSE(backend.activate().ok());
+  EXPECT_TRUE(backend.cleanup().ok());
+}
+
+TEST(SerialBackend, HandshakeThenFramesFlowAndTheTrolleyMoves) {
+  EmulatorProcess emulator({"--x0", "0.2", "--duration", "10"});
+  ASSERT_TRUE(emulator.started());
+  SerialBackend backend(tolerantConfigFor(emulator.ptyPath()));
+  ASSERT_TRUE(backend.configure().ok()) << backend.linkReason();
+  ASSERT_TRUE(backend.activate().ok());
+
+  const auto steps = runLoop(backend, 1.0, never, [](double) { return Vec2(0.5, 0.0); });
+  ASSERT_TRUE(std::none_of(steps.begin(), steps.end(), isError)) << backend.linkReason();
+  EXPECT_GT(countFresh(steps), 500u);
+  const SensorFrame& first = steps.front().frame;
+  const SensorFrame& last = steps.back().frame;
+  EXPECT_NEAR(first.q[kX], 0.2, 0.01);
+  EXPECT_GT(last.q[kX], first.q[kX] + 0.005) << "a positive duty moves the trolley outwards";
+  EXPECT_GT(last.sequence, first.sequence);
+  // Commands arrive every 1 ms, so the watchdog stays quiet (but a stall of this
+  // shared machine longer than 50 ms may legitimately trip it now and then).
+  const auto quiet = std::count_if(steps.begin(), steps.end(), [](const Step& s) {
+    return s.frame.fresh && (s.frame.flags & kDeviceWatchdog) == 0;
+  });
+  EXPECT_GT(static_cast<double>(quiet), 0.8 * countFresh(steps));
+
+  const LinkCounters c = backend.counters();
+  EXPECT_GT(c.frames_received, 500u);  // 1000 unless the machine stalls the emulator
+  EXPECT_EQ(c.frames_lost, 0u);
+  EXPECT_EQ(c.frames_corrupted, 0u);
+  EXPECT_EQ(c.frames_repeated, 0u);
+  EXPECT_GT(c.frames_sent, 500u);
+  EXPECT_EQ(backend.commandsDropped(), 0u);
+
+  // Drives off: no more commands, so the device's watchdog zeroes the PWM.
+  ASSERT_TRUE(backend.deactivate().ok());
+  const auto after = runLoop(backend, 0.5, [](const Step& s) {
+    return s.frame.fresh && (s.frame.flags & kDeviceWatchdog) != 0;
+  });
+  EXPECT_LT(after.size(), 200u) << "watchdog flag not seen";
+  EXPECT_TRUE(backend.cleanup().ok());
+
+  const QJsonObject summary = emulator.stop();
+  EXPECT_EQ(counter(summary, "commands_lost"), 0);
+  EXPECT_EQ(counter(summary, "host_frames_corrupted"), 0);
+  EXPECT_NEAR(static_cast<double>(counter(summary, "commands_applied")), steps.size() + 1, 3.0);
+  EXPECT_GE(counter(summary, "watchdog_trips"), 1);
+  EXPECT_EQ(backend.faultsReceived(), static_cast<std::uint64_t>(counter(summary, "faults_sent")));
+}
+
+TEST(SerialBackend, CleanupStopsTheDrivesWithAZeroCommand) {
+  EmulatorProcess emulator({"--duration", "10"});
+  ASSERT_TRUE(emulator.started());
+  SerialBackend backend(tolerantConfigFor(emulator.ptyPath()));
+  ASSERT_TRUE(backend.configure().ok()) << backend.linkReason();
+  ASSERT_TRUE(backend.activate().ok());
+  const auto steps = runLoop(backend, 0.2, never, [](double) { return Vec2(0.4, -0.4); });
+  ASSERT_TRUE(backend.cleanup().ok());  // no deactivate() first
+  EXPECT_EQ(backend.linkState(), LinkState::kIdle);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));  // let the emulator read it
+  const QJsonObject s = emulator.stop();
+  // The duties, then one zero command queued by cleanup() and sent before the close.
+  EXPECT_EQ(counter(s, "commands_applied"), static_cast<qint64>(steps.size()) + 1);
+  EXPECT_EQ(counter(s, "commands_lost"), 0);
+}
+
+TEST(SerialBackend, ReadAndWriteReturnWithoutWaiting) {
+  EmulatorProcess emulator({"--duration", "10"});
+  ASSERT_TRUE(emulator.started());
+  SerialBackend backend(tolerantConfigFor(emulator.ptyPath()));
+  ASSERT_TRUE(backend.configure().ok()) << backend.linkReason();
+  ASSERT_TRUE(backend.activate().ok());
+  std::vector<double> us;
+  auto next = Clock::now();
+  for (int k = 0; k < 1000; ++k) {
+    SensorFrame frame;
+    const auto t0 = Clock::now();
+    const bool ok = backend.read(k * 1e-3, 1e-3, &frame).ok() &&
+                    backend.write(k * 1e-3, 1e-3, ActuatorCommand{Vec2(0.1, 0.1)}).ok();
+    us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    ASSERT_TRUE(ok) << backend.linkReason();
+    next += std::chrono::milliseconds(1);
+    std::this_thread::sleep_until(next);
+  }
+  std::sort(us.begin(), us.end());
+  printf("read+write: median %.1f us, p95 %.1f us, max %.1f us\n", us[500], us[950], us.back());
+  // Waiting for I/O or for the port thread would cost hundreds of microseconds at
+  // least; the bounds leave room for preemption on a shared machine.
+  EXPECT_LT(us[500], 50.0);
+  EXPECT_LT(us[950], 500.0);
+}
+
+TEST(SerialBackend, WorksThroughADelayedLink) {
+  EmulatorProcess emulator({"--delay-ms", "30", "--duration", "10"});
+  ASSERT_TRUE(emulator.started());
+  SerialBackend backend(tolerantConfigFor(emulator.ptyPath()));
+  const auto start = Clock::now();
+  ASSERT_TRUE(backend.configure().ok()) << backend.linkReason();
+  EXPECT_GE(msSince(start, Clock::now()), 29.0) << "the HelloAck is delayed too";
+  ASSERT_TRUE(backend.activate().ok());
+  // The device applies the first command at once, but its effect (the watchdog
+  // flag clearing) comes back only with sensor frames sent 30 ms later.
+  const auto first_command = Clock::now();
+  const auto steps = runLoop(
+      backend, 1.0,
+      [](const Step& s) { return s.frame.fresh && (s.frame.flags & kDeviceWatchdog) == 0; },
+      [](double) { return Vec2(0.1, 0.0); });
+  ASSERT_TRUE(steps.back().result.ok()) << steps.back().result.reason;
+  EXPECT_GE(msSince(first_command, steps.back().when), 29.0);
+  EXPECT_EQ(backend.counters().frames_lost, 0u);
+}
+
+TEST(SerialBackend, CountersMatchTheInjectedDropsAndCorruption) {
+  EmulatorProcess emulator(
+      {"--drop-fraction", "0.03", "--corrupt-fraction", "0.03", "--seed", "42", "--duration", "3"});
+  ASSERT_TRUE(emulator.started());
+  SerialBackend backend(tolerantConfigFor(emulator.ptyPath()));
+  ASSERT_TRUE(backend.configure().ok()) << backend.linkReason();
+  // The emulator exits after its duration: the lost link ends the run.
+  runLoop(backend, 6.0, [&](const Step&) { return backend.linkState() == LinkState::kLost; });
+  const LinkCounters c = backend.counters();
+  const QJsonObject s = emulator.waitForSummary(3000);
+  ASSERT_FALSE(s.isEmpty()) << emulator.standardError();
+  const qint64 corrupted = counter(s, "sensor_corrupted");
+  const qint64 missing = counter(s, "sensor_dropped") + corrupted + counter(s, "sensor_overflow");
+  ASSERT_GT(corrupted, 30);  // 3 % of ~3000
+  ASSERT_GT(counter(s, "sensor_dropped"), 30);
+  // Tolerance: the last few frames may still be in the pty when the emulator closes
+  // it (they never arrive), and a loss at the very end of a stream shows no gap.
+  constexpr qint64 kTail = 5;
+  // Every damaged frame is rejected exactly once (the damage never writes a 0x00).
+  EXPECT_LE(static_cast<qint64>(c.frames_corrupted), corrupted);
+  EXPECT_GE(static_cast<qint64>(c.frames_corrupted), corrupted - 1);
+  // Gaps in the sequence: every frame dropped or rejected as corrupted.
+  EXPECT_LE(static_cast<qint64>(c.frames_lost), missing);
+  EXPECT_GE(static_cast<qint64>(c.frames_lost), missing - kTail);
+  EXPECT_EQ(c.frames_repeated, 0u);
+  // Received: the sensor frames that arrived intact, plus the HelloAck.
+  const qint64 intact = counter(s, "sensor_sent") - corrupted + counter(s, "other_sent");
+  EXPECT_LE(static_cast<qint64>(c.frames_received), intact);
+  EXPECT_GE(static_cast<qint64>(c.frames_received), intact - kTail);
+}
+
+TEST(SerialBackend, ReportsADisconnectWithin50ms) {
+  EmulatorProcess emulator({"--disconnect-after", "1.0"});
+  ASSERT_TRUE(emulator.started());
+  SerialBackend backend(tolerantConfigFor(emulator.ptyPath()));
+  ASSERT_TRUE(backend.configure().ok()) << backend.linkReason();
+  const auto steps = runLoop(backend, 4.0, isError);
+  ASSERT_TRUE(isError(steps.back())) << "no error after the disconnect";
+  const QJsonObject s = emulator.waitForSummary(3000);
+  ASSERT_EQ(s.value("exit").toString(), "disconnect");
+  // CLOCK_MONOTONIC is steady_clock on Linux: the emulator's time is comparable.
+  const Clock::time_point disconnect{
+      std::chrono::nanoseconds(counter(s, "disconnect_monotonic_ns"))};
+  const double latency_ms = msSince(disconnect, steps.back().when);
+  RecordProperty("disconnect_latency_ms", std::to_string(latency_ms));
+  printf("disconnect reported %.1f ms after the pty closed\n", latency_ms);
+  EXPECT_GE(latency_ms, 0.0);
+  EXPECT_LT(latency_ms, 50.0);
+  const std::string& reason = steps.back().result.reason;
+  EXPECT_EQ(reason.rfind("serial port " + emulator.ptyPath() + " disconnected: ", 0), 0u) << reason;
+  EXPECT_EQ(backend.linkState(), LinkState::kLost);
+}
+
+TEST(SerialBackend, ReconnectsWhenTheDeviceComesBack) {
+  QTemporaryDir dir;
+  const QString link = dir.filePath("crane");
+  EmulatorProcess first({"--link", link, "--disconnect-after", "0.5"});
+  ASSERT_TRUE(first.started());
+  SerialBackend backend(tolerantConfigFor(link.toStdString()));
+  ASSERT_TRUE(backend.configure().ok()) << backend.linkReason();
+  ASSERT_TRUE(isError(runLoop(backend, 3.0, isError).back()));
+  first.waitForSummary(3000);
+
+  EmulatorProcess second({"--link", link, "--duration", "10"});  // the device after a reset
+  ASSERT_TRUE(second.started());
+  const auto steps = runLoop(backend, 3.0, [](const Step& s) { return s.frame.fresh; });
+  ASSERT_TRUE(steps.back().result.ok()) << steps.back().result.reason;
+  ASSERT_TRUE(steps.back().frame.fresh);
+  EXPECT_LT(steps.size(), 1500u) << "reopen every 500 ms + handshake";
+  EXPECT_LT(steps.back().frame.sequence, 100u) << "a new sequence after the new handshake";
+  EXPECT_EQ(backend.linkState(), LinkState::kConnected);
+}
+
+TEST(SerialBackend, ReportsADeviceThatStopsAnswering) {
+  EmulatorProcess emulator({"--stop-answering-after", "0.5", "--duration", "10"});
+  ASSERT_TRUE(emulator.started());
+  SerialBackend backend(configFor(emulator.ptyPath()));
+  ASSERT_TRUE(backend.configure().ok()) << backend.linkReason();
+  const auto steps = runLoop(backend, 3.0, isError);
+  ASSERT_TRUE(isError(steps.back()));
+  EXPECT_NE(steps.back().result.reason.find("no sensor frame for"), std::string::npos)
+      << steps.back().result.reason;
+  auto last_fresh =
+      std::find_if(steps.rbegin(), steps.rend(), [](const Step& s) { return s.frame.fresh; });
+  ASSERT_NE(last_fresh, steps.rend());
+  const double silence_ms = (steps.back().t - last_fresh->t) * 1000;
+  EXPECT_GT(silence_ms, 100.0);
+  EXPECT_LT(silence_ms, 150.0);
+}
+
+}  // namespace
+}  // namespace cranelab

@@ -1,0 +1,84 @@
+// The whole chain in free-run with the simulated crane: quantised encoders,
+// estimated velocities, PWM drives with friction, ISMC with the shipped gains.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "recorder.h"
+#include "runtime/control_loop.h"
+#include "sim/closed_loop_simulation.h"
+#include "sim/simulator_backend.h"
+
+namespace cranelab {
+namespace {
+
+TEST(ClosedLoopSimulator, IsmcReachesTheSetPointFromRestWithTheEstimator) {
+  SimulatorBackend sim(SimulatorConfig{});  // from q = 0, friction on, encoders quantised
+  RuntimeParameters params;                 // ISMC, defaultGains(kIsmc), 0.3 m / 135 deg
+  ASSERT_EQ(params.controller.type, ControllerType::kIsmc);
+  LoopConfig config;
+  config.timing = LoopTiming::kFreeRun;
+  config.max_steps = 30001;  // t = 0 .. 30 s
+  ControlLoop loop(sim, config, params);
+  loop.start();
+  ASSERT_TRUE(loop.launch().ok());
+  loop.waitUntilFinished();
+  const LoopStatus status = loop.status();
+  ASSERT_EQ(status.state, LoopState::kIdle) << faultMessage(status.fault);  // ended cleanly
+  EXPECT_NEAR(status.t_s, 30.0, 1e-9);
+  const CraneState& x = sim.trueState();
+  EXPECT_NEAR(x.q[kX], 0.3, 0.005);
+  EXPECT_NEAR(x.q[kTheta] * 180.0 / M_PI, 135.0, 0.5);
+  EXPECT_LT(std::abs(x.q[kAlpha]) * 180.0 / M_PI, 1.0);
+  EXPECT_LT(std::abs(x.q[kBeta]) * 180.0 / M_PI, 1.0);
+}
+
+// With ideal sensing the loop computes what the offline simulation computes, step
+// for step; only the ISMC integral differs (trapezoid here, integrated with the plant
+// by RK4 there), which leaves differences far below a micrometre.
+class IdealSensing : public ::testing::TestWithParam<ControllerType> {};
+
+TEST_P(IdealSensing, ReproducesTheOfflineSimulation) {
+  SimulationConfig offline;
+  offline.plant.actuator = ActuatorMode::kPwm;  // as the simulator backend drives it
+  offline.controller.type = GetParam();
+  offline.controller.gains = defaultGains(GetParam());
+  std::vector<Sample> expected;
+  expected.reserve(30001);
+  ASSERT_TRUE(ClosedLoopSimulation(offline)
+                  .run([&](const Sample& s) { expected.push_back(s); })
+                  .completed());
+
+  SimulatorConfig sim_config;
+  sim_config.ideal_sensing = true;
+  SimulatorBackend sim(sim_config);
+  test::Recorder recorder(30001);
+  LoopConfig config;
+  config.timing = LoopTiming::kFreeRun;
+  config.max_steps = 30001;
+  config.velocity_source = &sim;  // the estimator is bypassed
+  config.observer = &recorder;
+  RuntimeParameters params;
+  params.controller = offline.controller;
+  params.limits.x_min_m = -1.0;  // the offline run has no travel limits; x starts at 0
+  ControlLoop loop(sim, config, params);
+  loop.start();
+  ASSERT_TRUE(loop.launch().ok());
+  loop.waitUntilFinished();
+  ASSERT_EQ(recorder.samples.size(), expected.size());
+  double worst_q = 0.0, worst_duty = 0.0;
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    worst_q = std::max(worst_q, (recorder.samples[k].q - expected[k].x.q).cwiseAbs().maxCoeff());
+    worst_duty =
+        std::max(worst_duty, (recorder.samples[k].duty - expected[k].duty).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst_q, 1e-8);
+  EXPECT_LT(worst_duty, 1e-6);
+  EXPECT_GT(recorder.samples[1000].qd.norm(), 0.1);  // and it did move
+}
+
+INSTANTIATE_TEST_SUITE_P(BothControllers, IdealSensing,
+                         ::testing::Values(ControllerType::kSmc, ControllerType::kIsmc));
+
+}  // namespace
+}  // namespace cranelab

@@ -1,0 +1,89 @@
+// The paced loop keeps an absolute 1 ms schedule and measures itself.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "fake_backend.h"
+#include "recorder.h"
+#include "runtime/control_loop.h"
+#include "runtime/realtime_clock.h"
+
+namespace cranelab {
+namespace {
+
+TEST(LoopTiming, RunsOnAnAbsoluteOneMillisecondSchedule) {
+  test::FakeBackend backend;
+  LoopConfig config;  // kRealTime, 1 ms
+  config.max_steps = 400;
+  ControlLoop loop(backend, config);
+  const std::int64_t begin_ns = monotonicNowNs();
+  ASSERT_TRUE(loop.launch().ok());
+  loop.waitUntilFinished();
+  const double elapsed_s = (monotonicNowNs() - begin_ns) * 1e-9;
+  const LoopStatus status = loop.status();
+  ASSERT_EQ(status.steps, 400u);
+  // Loop time is the schedule's: step k at k ms plus any skipped periods, and the
+  // wall clock agrees with it (no drift from sleeping "1 ms after the last wake-up").
+  EXPECT_NEAR(status.t_s, 0.399 + status.skipped_periods * 0.001, 1e-9);
+  EXPECT_GE(elapsed_s, status.t_s);        // never ahead of the schedule
+  EXPECT_LT(elapsed_s, status.t_s + 0.5);  // nor lagging it (overruns skip ahead)
+  EXPECT_EQ(status.period.count, 399u);
+  // Re-basing on the wake-up ("sleep 1 ms after waking") would add the wake-up latency
+  // (>= the 50 us default timer slack) to every period; the absolute schedule does not.
+  EXPECT_NEAR(status.period.p50_us, 1000.0, 15.0);
+  EXPECT_GE(status.period.max_us, status.period.p99_us);
+  EXPECT_GT(status.execution.count, 0u);
+  EXPECT_LT(status.execution.p50_us, 500.0);
+  EXPECT_GT(status.thread_cpu_s, 0.0);
+  EXPECT_FALSE(status.worker_running);
+}
+
+TEST(LoopTiming, StatusAndTelemetryAreReadableWhileItRuns) {
+  test::FakeBackend backend;
+  LoopConfig config;
+  config.telemetry_capacity = 64;
+  ControlLoop loop(backend, config);
+  ASSERT_TRUE(loop.launch().ok());
+  loop.start();
+  std::uint64_t popped = 0, last_step = 0;
+  bool increasing = true;
+  TelemetrySample sample;
+  for (int i = 0; i < 30; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    while (loop.telemetry().pop(&sample)) {
+      if (popped > 0 && sample.step <= last_step) increasing = false;
+      last_step = sample.step;
+      ++popped;
+    }
+    ASSERT_TRUE(loop.status().worker_running);
+  }
+  const LoopStatus running = loop.status();
+  loop.shutdown();
+  while (loop.telemetry().pop(&sample)) ++popped;
+  const LoopStatus ended = loop.status();
+  EXPECT_TRUE(increasing);
+  EXPECT_EQ(running.state, LoopState::kRunning);
+  EXPECT_GT(running.steps, 20u);  // ~150 expected; fewer when the VM host stalls us
+  // Every step's sample was either received, in order, or counted as dropped.
+  EXPECT_EQ(popped + ended.telemetry_dropped, ended.steps);
+  EXPECT_FALSE(loop.status().worker_running);
+  EXPECT_FALSE(backend.active);  // shutdown turned the drives off
+}
+
+TEST(LoopTiming, ClearStatisticsStartsTheHistogramsAfresh) {
+  test::FakeBackend backend;
+  LoopConfig config;
+  config.timing = LoopTiming::kFreeRun;
+  config.max_steps = 1000;
+  ControlLoop loop(backend, config);
+  backend.on_read = [&](std::uint64_t index) {
+    if (index == 900) loop.clearStatistics();
+  };
+  ASSERT_TRUE(loop.launch().ok());
+  loop.waitUntilFinished();
+  EXPECT_EQ(loop.status().period.count, 100u);  // steps 900 .. 999
+}
+
+}  // namespace
+}  // namespace cranelab

@@ -1,0 +1,161 @@
+#include "sim/simulator_backend.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "runtime/control_loop.h"
+
+namespace cranelab {
+namespace {
+constexpr double kDt = 0.001;
+
+SimulatorConfig startingAt(const Vec4& q) {
+  SimulatorConfig config;
+  config.initial.q = q;
+  return config;
+}
+
+SensorFrame readFrame(SimulatorBackend& sim, double t = 0.0) {
+  SensorFrame frame;
+  EXPECT_TRUE(sim.read(t, kDt, &frame).ok());
+  return frame;
+}
+
+TEST(SimulatorBackend, QuantisesToTheEncoderResolution) {
+  SimulatorConfig config = startingAt(Vec4(0.1234567, 1.0, 0.01, -0.02));
+  SimulatorBackend sim(config);
+  ASSERT_TRUE(sim.configure().ok());
+  const SensorFrame frame = readFrame(sim);
+  EXPECT_TRUE(frame.fresh);
+  for (int i = 0; i < 4; ++i) {
+    const double counts = frame.q[i] / config.sensors.resolution[i];
+    EXPECT_NEAR(counts, std::round(counts), 1e-6) << i;
+    EXPECT_NEAR(frame.q[i], config.initial.q[i], 0.5 * config.sensors.resolution[i] + 1e-12);
+  }
+  EXPECT_NE(frame.q[kX], config.initial.q[kX]);  // 0.1234567 is not on the 10 um grid
+}
+
+TEST(SimulatorBackend, IdealSensingReportsTheTruthAndItsVelocities) {
+  SimulatorConfig config = startingAt(Vec4(0.1234567, 0.0, 0.0, 0.0));
+  config.ideal_sensing = true;
+  config.initial.qd << 0.0, 0.0, 0.4, 0.0;
+  SimulatorBackend sim(config);
+  ASSERT_TRUE(sim.configure().ok());
+  EXPECT_EQ(readFrame(sim).q, config.initial.q);
+  ASSERT_TRUE(sim.write(0.0, kDt, ActuatorCommand{}).ok());
+  EXPECT_EQ(readFrame(sim).q, sim.trueState().q);
+  EXPECT_EQ(sim.velocities(), sim.trueState().qd);
+  EXPECT_NEAR(sim.velocities()[kAlpha], 0.4, 0.01);
+}
+
+TEST(SimulatorBackend, NoiseIsGaussianAndReproducibleFromItsSeed) {
+  SimulatorConfig config = startingAt(Vec4(0.3, 0.0, 0.0, 0.0));
+  config.sensors.resolution.setZero();
+  config.sensors.noise_stddev << 1e-4, 0.0, 0.0, 0.0;
+  SimulatorBackend a(config), b(config);
+  config.sensors.noise_seed = 2;
+  SimulatorBackend c(config);
+  for (SimulatorBackend* sim : {&a, &b, &c}) ASSERT_TRUE(sim->configure().ok());
+  double sum = 0.0, sum_sq = 0.0;
+  bool same_as_b = true, same_as_c = true;
+  constexpr int kN = 4000;
+  for (int k = 0; k < kN; ++k) {
+    for (SimulatorBackend* sim : {&a, &b, &c}) ASSERT_TRUE(sim->write(k * kDt, 0.0, {}).ok());
+    const double xa = readFrame(a).q[kX], xb = readFrame(b).q[kX], xc = readFrame(c).q[kX];
+    same_as_b = same_as_b && xa == xb;
+    same_as_c = same_as_c && xa == xc;
+    sum += xa - 0.3;
+    sum_sq += (xa - 0.3) * (xa - 0.3);
+  }
+  EXPECT_TRUE(same_as_b);
+  EXPECT_FALSE(same_as_c);
+  EXPECT_NEAR(sum / kN, 0.0, 1e-5);
+  EXPECT_NEAR(std::sqrt(sum_sq / kN), 1e-4, 5e-6);
+}
+
+TEST(SimulatorBackend, TransportDelayShowsPositionsFromSamplesAgo) {
+  SimulatorConfig config = startingAt(Vec4(0.1, 0.0, 0.0, 0.0));
+  config.initial.qd << 0.5, 0.0, 0.0, 0.0;  // moving: every sample differs
+  config.friction = false;
+  config.sensors.resolution.setZero();
+  config.sensors.delay_samples = 3;
+  SimulatorBackend sim(config);
+  ASSERT_TRUE(sim.configure().ok());
+  std::vector<double> truth{sim.trueState().q[kX]};
+  for (int k = 1; k <= 10; ++k) {
+    ASSERT_TRUE(sim.write(k * kDt, kDt, ActuatorCommand{}).ok());
+    truth.push_back(sim.trueState().q[kX]);
+    const double expected = truth[std::max(k - 3, 0)];
+    EXPECT_DOUBLE_EQ(readFrame(sim).q[kX], expected) << "sample " << k;
+  }
+}
+
+TEST(SimulatorBackend, DrivesOnlyWhenActivatedAndCoastsOtherwise) {
+  SimulatorBackend sim(startingAt(Vec4(0.2, 0.0, 0.0, 0.0)));
+  ASSERT_TRUE(sim.configure().ok());
+  const ActuatorCommand full{Vec2(1.0, 1.0)};
+  for (int k = 0; k < 200; ++k) ASSERT_TRUE(sim.write(k * kDt, kDt, full).ok());
+  EXPECT_EQ(sim.trueState().q.head<2>(), Vec2(0.2, 0.0));  // not active: duty ignored
+  ASSERT_TRUE(sim.activate().ok());
+  for (int k = 0; k < 200; ++k) ASSERT_TRUE(sim.write(k * kDt, kDt, full).ok());
+  EXPECT_GT(sim.trueState().q[kX], 0.2 + 0.005);
+  EXPECT_GT(sim.trueState().q[kTheta], 0.001);
+  ASSERT_TRUE(sim.deactivate().ok());
+  const double v_before = sim.trueState().qd[kX];
+  ASSERT_TRUE(sim.write(0.0, kDt, full).ok());
+  // Coasting: no back-EMF braking, only friction, so the speed hardly changes in 1 ms.
+  EXPECT_NEAR(sim.trueState().qd[kX], v_before, 0.05 * std::abs(v_before) + 0.01);
+}
+
+TEST(SimulatorBackend, ReportsLimitSwitchesBeyondTheRails) {
+  SimulatorBackend sim(startingAt(Vec4(0.61, 0.0, 0.0, 0.0)));
+  ASSERT_TRUE(sim.configure().ok());
+  EXPECT_EQ(readFrame(sim).flags, static_cast<std::uint32_t>(kLimitXMax));
+  SimulatorBackend inside(startingAt(Vec4(0.3, 0.0, 0.0, 0.0)));
+  ASSERT_TRUE(inside.configure().ok());
+  EXPECT_EQ(readFrame(inside).flags, 0u);
+}
+
+TEST(SimulatorBackend, PayloadMassScaleLoadsTheTrolleyDrive) {
+  // A heavier payload loads the trolley drive more: over the first 10 ms (before back-EMF
+  // limits the speed) it gets less far for the same duty.
+  auto distanceAfterFullDuty = [](double scale) {
+    SimulatorConfig config = startingAt(Vec4(0.2, 0.0, 0.0, 0.0));
+    config.payload_mass_scale = scale;
+    SimulatorBackend sim(config);
+    EXPECT_TRUE(sim.configure().ok());
+    EXPECT_TRUE(sim.activate().ok());
+    for (int k = 0; k < 10; ++k) EXPECT_TRUE(sim.write(k * kDt, kDt, {Vec2(1.0, 0.0)}).ok());
+    return sim.trueState().q[kX] - 0.2;
+  };
+  EXPECT_LT(distanceAfterFullDuty(3.0), 0.8 * distanceAfterFullDuty(1.0));
+}
+
+TEST(SimulatorBackend, SwingImpulseRequestedFromAnotherThreadReachesThePayload) {
+  SimulatorConfig config = startingAt(Vec4(0.3, 0.0, 0.0, 0.0));
+  SimulatorBackend sim(config);
+  LoopConfig loop_config;  // real time: the request races the running loop
+  loop_config.max_steps = 1000;
+  double max_alpha = 0.0;
+  struct MaxAlpha final : LoopObserver {
+    double* max;
+    explicit MaxAlpha(double* m) : max(m) {}
+    void onStep(const TelemetrySample& s, const RuntimeParameters&) override {
+      *max = std::max(*max, std::abs(s.q[kAlpha]));
+    }
+  } observer(&max_alpha);
+  loop_config.observer = &observer;
+  ControlLoop loop(sim, loop_config);
+  ASSERT_TRUE(loop.launch().ok());
+  while (loop.status().steps < 20) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ASSERT_LT(loop.status().steps, 400u) << "the test thread was stalled too long to test this";
+  sim.requestSwingImpulse(kAlpha, 0.5);
+  loop.waitUntilFinished();
+  EXPECT_GT(max_alpha, 0.5 / std::sqrt(9.81 / 0.5) * 0.5);  // roughly v / w of the impulse
+}
+
+}  // namespace
+}  // namespace cranelab

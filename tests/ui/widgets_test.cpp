@@ -1,0 +1,194 @@
+// GUI behaviour without GL (QT_QPA_PLATFORM=offscreen): knobs reach the runtime, presets
+// round-trip, the stability indicator warns, the emergency stop and closing the window
+// leave the PWM at zero.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <QApplication>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QTest>
+#include <gtest/gtest.h>
+
+#include "config/gains_json.h"
+#include "config/json_file.h"
+#include "fake_runtime_link.h"
+#include "main_window.h"
+#include "panels/run_controls.h"
+#include "plots/live_plot_panel.h"
+#include "plots/min_max_decimator.h"
+#include "session/runtime_session.h"
+#include "tuning/gain_knob.h"
+#include "tuning/stability_indicator.h"
+#include "tuning/tuning_panel.h"
+
+namespace cranelab::ui {
+namespace {
+
+PresetIo filePresets() {
+  PresetIo io;
+  io.load = [](const QString& path, SlidingGains* g, QString* error) {
+    try {
+      *g = config::loadGains(path.toStdString());
+      return true;
+    } catch (const config::ConfigError& e) {
+      *error = QString::fromStdString(e.message);
+      return false;
+    }
+  };
+  io.save = [](const QString& path, const SlidingGains& g, QString*) {
+    config::saveGains(path.toStdString(), g);
+    return true;
+  };
+  return io;
+}
+
+MainWindowOptions offscreenOptions() {
+  MainWindowOptions o;
+  o.with_3d_view = false;
+  o.connect_simulator = false;
+  o.restore_settings = false;
+  return o;
+}
+
+TEST(MinMaxDecimator, KeepsEveryColumnsExtremesInOrder) {
+  std::vector<double> t(30000), v(30000);
+  for (int i = 0; i < 30000; ++i) {
+    t[i] = i * 1e-3;
+    v[i] = std::sin(t[i]) + (i == 12345 ? 5.0 : 0.0);  // one spike must survive
+  }
+  const QVector<QPointF> pts = decimateMinMax(t.data(), v.data(), 30000, 0.0, 30.0, 600);
+  EXPECT_LE(pts.size(), 1200);
+  EXPECT_GE(pts.size(), 600);
+  double peak = -1e9;
+  for (int i = 1; i < pts.size(); ++i) EXPECT_LE(pts[i - 1].x(), pts[i].x());
+  for (const QPointF& p : pts) peak = std::max(peak, p.y());
+  EXPECT_NEAR(peak, std::sin(12.345) + 5.0, 1e-12);
+}
+
+TEST(TuningPanel, AKnobChangeReachesTheRuntimeParameters) {
+  test::FakeRuntimeLink link;
+  MainWindow window(link, filePresets(), offscreenOptions());
+  const int before = link.parameter_writes;
+  window.tuningPanel()->knob(0, 0)->spinBox()->setValue(5.5);  // lambda1 x
+  EXPECT_GT(link.parameter_writes, before);
+  EXPECT_DOUBLE_EQ(link.last.controller.gains.lambda1[0], 5.5);
+  window.tuningPanel()->epsilonKnob()->spinBox()->setValue(0.5);
+  EXPECT_DOUBLE_EQ(link.last.controller.epsilon, 0.5);
+  window.tuningPanel()->controllerBox()->setCurrentIndex(0);  // SMC: its own shipped gains
+  EXPECT_EQ(link.last.controller.type, ControllerType::kSmc);
+  EXPECT_DOUBLE_EQ(link.last.controller.gains.K[0], defaultGains(ControllerType::kSmc).K[0]);
+}
+
+TEST(TuningPanel, PresetRoundTripsThroughAFile) {
+  QTemporaryDir dir;
+  const QString path = dir.filePath("preset.json");
+  TuningPanel panel;
+  panel.setPresetIo(filePresets());
+  panel.knob(2, 1)->spinBox()->setValue(0.33);  // lambda3 theta
+  panel.knob(4, 0)->spinBox()->setValue(0.07);  // K x
+  const SlidingGains saved = panel.parameters().controller.gains;
+  panel.savePreset(path);
+  panel.resetToKnownGood();
+  EXPECT_DOUBLE_EQ(panel.parameters().controller.gains.K[0], defaultGains(ControllerType::kIsmc).K[0]);
+  panel.loadPreset(path);
+  const SlidingGains loaded = panel.parameters().controller.gains;
+  EXPECT_EQ(loaded.lambda3, saved.lambda3);
+  EXPECT_EQ(loaded.K, saved.K);
+  EXPECT_DOUBLE_EQ(loaded.lambda3[1], 0.33);
+}
+
+TEST(TuningPanel, ABadPresetIsRefusedAndTheKnobsKeepTheirValues) {
+  QTemporaryDir dir;
+  const QString path = dir.filePath("bad.json");
+  std::ofstream(path.toStdString()) << R"({"lambda1":[1,1]})";
+  TuningPanel panel;
+  panel.setPresetIo(filePresets());
+  QString message;
+  QObject::connect(&panel, &TuningPanel::presetError, [&](const QString& m) { message = m; });
+  const SlidingGains before = panel.parameters().controller.gains;
+  panel.loadPreset(path);
+  EXPECT_TRUE(message.contains("missing field"));
+  EXPECT_EQ(panel.parameters().controller.gains.K, before.K);
+}
+
+TEST(StabilityIndicator, FlagsTheFailingGainSet) {
+  TuningPanel panel;
+  EXPECT_FALSE(panel.stabilityIndicator()->warning());  // shipped ISMC set
+  // lambda1 = lambda2 = 1, lambda3 = 0.6, alpha = 0: eq. 35 holds, the eigenvalues do not.
+  const int row_value[4][2] = {{0, 1}, {1, 1}, {2, 0}, {3, 0}};
+  const double values[4] = {1.0, 1.0, 0.6, 0.0};
+  for (int k = 0; k < 4; ++k)
+    for (int axis = 0; axis < 2; ++axis) panel.knob(row_value[k][0], axis)->spinBox()->setValue(values[k]);
+  StabilityIndicator* ind = panel.stabilityIndicator();
+  EXPECT_TRUE(ind->warning());
+  EXPECT_TRUE(ind->report().conditions_pass);
+  EXPECT_FALSE(ind->report().hurwitz);
+  EXPECT_TRUE(ind->verdictText().contains("UNSTABLE"));
+}
+
+TEST(MainWindow, EscapeAndSpaceTriggerTheEmergencyStop) {
+  test::FakeRuntimeLink link;
+  MainWindow window(link, filePresets(), offscreenOptions());
+  window.show();
+  QApplication::setActiveWindow(&window);
+  QTest::keyClick(&window, Qt::Key_Escape);
+  QTest::keyClick(&window, Qt::Key_Space);
+  EXPECT_EQ(link.estops, 2);
+  window.close();
+  EXPECT_GE(link.disconnects, 1);  // closing stops the loop
+}
+
+/// With the real runtime on the simulator: the PWM is zero after an e-stop and after close.
+TEST(MainWindow, EmergencyStopAndCloseLeaveThePwmAtZero) {
+  QTemporaryDir dir;
+  app::SessionConfig config;
+  config.recording_folder = dir.path().toStdString();
+  app::RuntimeSession session(config);
+  MainWindow window(session, filePresets(), offscreenOptions());
+  std::string error;
+  ASSERT_TRUE(session.connectSimulator({}, &error)) << error;
+  window.tuningPanel()->requestMove();  // starts the run towards the shipped targets
+  QTest::qWait(1500);
+  std::vector<TelemetrySample> seen;
+  session.drainTelemetry(&seen);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(session.status().state, LoopState::kRunning);
+  window.emergencyStop();
+  QTRY_COMPARE_WITH_TIMEOUT(session.status().state, LoopState::kEstopped, 1000);
+  QTest::qWait(100);
+  seen.clear();
+  session.drainTelemetry(&seen);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.back().duty, Vec2::Zero());
+  EXPECT_TRUE(window.faultBanner()->isVisibleTo(&window));
+  window.close();
+  EXPECT_FALSE(session.connected());
+  // The recording of the run ends with the PWM at zero.
+  const std::string csv = session.recorder().csvPath();
+  std::ifstream in(csv);
+  std::string line, last;
+  while (std::getline(in, line)) last = line;
+  ASSERT_FALSE(last.empty());
+  std::stringstream row(last);
+  std::vector<std::string> cells;
+  for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+  ASSERT_EQ(cells.size(), 17u);
+  EXPECT_EQ(std::stod(cells[11]), 0.0);  // U_x
+  EXPECT_EQ(std::stod(cells[12]), 0.0);  // U_theta
+}
+
+}  // namespace
+}  // namespace cranelab::ui
+
+int main(int argc, char** argv) {
+  qputenv("QT_QPA_PLATFORM", "offscreen");
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("CraneLabTest");
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

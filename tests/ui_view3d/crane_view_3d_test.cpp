@@ -1,0 +1,270 @@
+// Tests of the 3-D crane view: its geometry against docs/model.md (no GL), and rendering under
+// a real X server (xvfb-run): the image is not blank, it changes when the jib slews, the timer
+// drives the frame rate, and the view survives a new GL context (re-parenting).
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <QApplication>
+#include <QGuiApplication>
+#include <QHash>
+#include <QImage>
+#include <QTest>
+#include <QTimer>
+#include <QWidget>
+
+#include "view3d/crane_pose.h"
+#include "view3d/crane_view_3d.h"
+#include "view3d/payload_trail.h"
+
+using cranelab::Vec4;
+using cranelab::ui::CraneView3D;
+namespace view3d = cranelab::ui::view3d;
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kL = 0.5;
+
+// The payload position written out exactly as docs/model.md states it.
+Eigen::Vector3d modelPayload(const Vec4& q, double L) {
+  const double x = q[0], theta = q[1], alpha = q[2], beta = q[3];
+  const Eigen::Vector3d e_r(std::cos(theta), std::sin(theta), 0.0);
+  const Eigen::Vector3d e_t(-std::sin(theta), std::cos(theta), 0.0);
+  const Eigen::Vector3d e_z(0.0, 0.0, 1.0);
+  return view3d::kRailHeight_m * e_z + (x + L * std::sin(alpha)) * e_r +
+         L * std::cos(alpha) * std::sin(beta) * e_t - L * std::cos(alpha) * std::cos(beta) * e_z;
+}
+
+struct ImageStats {
+  int distinct_colours = 0;
+  double luminance_stddev = 0.0;
+  double dominant_colour_fraction = 1.0;  // the clear colour, in an image of only background
+};
+
+ImageStats statsOf(const QImage& image) {
+  QHash<QRgb, int> histogram;
+  double sum = 0.0, sum_sq = 0.0;
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      const QRgb rgb = image.pixel(x, y) | 0xff000000u;
+      ++histogram[rgb];
+      const double luminance = 0.299 * qRed(rgb) + 0.587 * qGreen(rgb) + 0.114 * qBlue(rgb);
+      sum += luminance;
+      sum_sq += luminance * luminance;
+    }
+  }
+  const double n = static_cast<double>(image.width()) * image.height();
+  ImageStats stats;
+  stats.distinct_colours = static_cast<int>(histogram.size());
+  const double mean = sum / n;
+  stats.luminance_stddev = std::sqrt(std::max(0.0, sum_sq / n - mean * mean));
+  const int dominant = *std::max_element(histogram.cbegin(), histogram.cend());
+  stats.dominant_colour_fraction = dominant / n;
+  return stats;
+}
+
+// Fraction of pixels whose colour moved by more than `threshold` in some channel.
+double changedFraction(const QImage& a, const QImage& b, int threshold = 40) {
+  int changed = 0;
+  for (int y = 0; y < a.height(); ++y) {
+    for (int x = 0; x < a.width(); ++x) {
+      const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
+      const int d = std::max({std::abs(qRed(p) - qRed(q)), std::abs(qGreen(p) - qGreen(q)),
+                              std::abs(qBlue(p) - qBlue(q))});
+      if (d > threshold) ++changed;
+    }
+  }
+  return static_cast<double>(changed) / (static_cast<double>(a.width()) * a.height());
+}
+
+// Empty if the image shows a scene; otherwise why it looks blank.
+QString blankReason(const QImage& image) {
+  if (image.isNull()) return QStringLiteral("no image");
+  const ImageStats stats = statsOf(image);
+  qInfo("distinct colours %d, luminance stddev %.1f, dominant colour %.1f %%",
+        stats.distinct_colours, stats.luminance_stddev, 100.0 * stats.dominant_colour_fraction);
+  if (stats.distinct_colours <= 500) return QStringLiteral("too few colours: a flat image");
+  if (stats.luminance_stddev <= 10.0) return QStringLiteral("no contrast: a flat image");
+  if (stats.dominant_colour_fraction >= 0.8) return QStringLiteral("mostly the clear colour");
+  return {};
+}
+
+#define VERIFY_NOT_BLANK(image)                  \
+  do {                                           \
+    const QString why = blankReason(image);      \
+    QVERIFY2(why.isEmpty(), qPrintable(why));    \
+  } while (false)
+
+bool glPlatformAvailable() {
+  const QString platform = QGuiApplication::platformName();
+  return platform != QLatin1String("offscreen") && platform != QLatin1String("minimal");
+}
+
+#define SKIP_WITHOUT_GL()                                                                  \
+  if (!glPlatformAvailable())                                                              \
+  QSKIP("QOpenGLWidget needs a real X server (run under xvfb-run); platform is offscreen " \
+        "or minimal")
+
+QString outputPath(const char* name) {
+  return QStringLiteral(CRANELAB_VIEW3D_OUTPUT_DIR "/") + QLatin1String(name);
+}
+
+// About one second of motion into q_end (slewing, the trolley travelling, a decaying swing), fed
+// at 60 Hz as the main window would, so that the trail has something to show.
+void driveInto(CraneView3D& view, const Vec4& q_end, double t_end) {
+  constexpr int kSteps = 60;
+  for (int k = 0; k <= kSteps; ++k) {
+    const double s = static_cast<double>(k) / kSteps;  // 0 .. 1
+    const double ease = s * s * (3.0 - 2.0 * s);
+    const double swing = std::exp(-1.5 * (1.0 - s)) * std::cos(9.0 * (1.0 - s));
+    const Vec4 q(q_end[0] * (0.4 + 0.6 * ease), q_end[1] * ease, q_end[2] * swing,
+                 q_end[3] * swing);
+    view.setCraneState(q, t_end - 1.0 + s);
+    QTest::qWait(16);
+  }
+  view.setCraneState(q_end, t_end);
+}
+
+}  // namespace
+
+class CraneView3DTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void poseMatchesModelGeometry();
+  void restingPositionHangsUnderTarget();
+  void trailKeepsOnlyItsWindow();
+  void trailRestartsWhenTimeGoesBack();
+  void rendersRecognisableCraneAndFollowsTheJib();
+  void redrawsAtTheFrameRate();
+  void survivesANewGlContext();
+};
+
+void CraneView3DTest::poseMatchesModelGeometry() {
+  for (const Vec4& q : {Vec4(0.3, 45 * kDeg, 10 * kDeg, -5 * kDeg), Vec4(0.1, -2.0, -0.4, 0.3),
+                        Vec4(0.55, 3.0, 0.2, 0.6), Vec4::Zero().eval()}) {
+    const view3d::CranePose pose = view3d::cranePose(q, kL);
+    QVERIFY((pose.payload - modelPayload(q, kL)).norm() < 1e-12);
+    const Eigen::Vector3d trolley(q[0] * std::cos(q[1]), q[0] * std::sin(q[1]),
+                                  view3d::kRailHeight_m);
+    QVERIFY((pose.trolley - trolley).norm() < 1e-12);
+    // The payload body's −z axis is the cable.
+    const Eigen::Vector3d cable = pose.payload - pose.trolley;
+    QVERIFY(std::abs(cable.norm() - kL) < 1e-12);
+    QVERIFY((pose.payload_rotation * Eigen::Vector3d(0, 0, -kL) - cable).norm() < 1e-12);
+    QVERIFY((pose.payload_rotation.transpose() * pose.payload_rotation -
+             Eigen::Matrix3d::Identity())
+                .norm() < 1e-12);
+  }
+}
+
+void CraneView3DTest::restingPositionHangsUnderTarget() {
+  const Eigen::Vector3d p = view3d::restingPayloadPosition(0.4, 30 * kDeg, kL);
+  QVERIFY((p - modelPayload(Vec4(0.4, 30 * kDeg, 0.0, 0.0), kL)).norm() < 1e-12);
+}
+
+void CraneView3DTest::trailKeepsOnlyItsWindow() {
+  view3d::PayloadTrail trail(5.0);
+  for (int k = 0; k <= 1000; ++k) trail.append(0.01 * k, Eigen::Vector3d(k, 0, 0));
+  QCOMPARE(trail.samples().back().time_s, 10.0);
+  QVERIFY(trail.samples().front().time_s >= 5.0 - 1e-9);
+  QVERIFY(trail.samples().size() >= 500);
+  // A 10 kHz producer must not grow the trail beyond ~1 point per millisecond.
+  view3d::PayloadTrail fast(1.0);
+  for (int k = 0; k <= 20000; ++k) fast.append(1e-4 * k, Eigen::Vector3d::Zero());
+  QVERIFY(fast.samples().size() <= 1002);
+  QCOMPARE(fast.samples().back().time_s, 2.0);
+}
+
+void CraneView3DTest::trailRestartsWhenTimeGoesBack() {
+  view3d::PayloadTrail trail;
+  trail.append(3.0, Eigen::Vector3d::Zero());
+  trail.append(3.5, Eigen::Vector3d::Zero());
+  trail.append(0.0, Eigen::Vector3d::Ones());
+  QCOMPARE(trail.samples().size(), std::size_t{1});
+}
+
+void CraneView3DTest::rendersRecognisableCraneAndFollowsTheJib() {
+  SKIP_WITHOUT_GL();
+  CraneView3D view;
+  view.resize(800, 600);
+  view.setTarget(0.45, 75 * kDeg);
+  view.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&view));
+  const Vec4 q(0.3, 45 * kDeg, 10 * kDeg, -5 * kDeg);
+  driveInto(view, q, 10.0);
+  QTest::qWait(150);
+  const QImage before = view.grabFramebuffer();
+  QVERIFY(before.save(outputPath("view3d.png")));
+  VERIFY_NOT_BLANK(before);
+
+  view.clearTrail();  // so that what changes is the crane, not a jump in the trail
+  view.setCraneState(Vec4(q[0], q[1] + 90 * kDeg, q[2], q[3]), 10.1);
+  QTest::qWait(150);
+  const QImage after = view.grabFramebuffer();
+  QVERIFY(after.save(outputPath("view3d-rotated.png")));
+  VERIFY_NOT_BLANK(after);
+  QCOMPARE(after.size(), before.size());
+  const double changed = changedFraction(before, after);
+  qInfo("slewing by 90 deg changed %.2f %% of the pixels", 100.0 * changed);
+  QVERIFY2(changed > 0.01, "slewing the jib by 90 degrees barely changed the image");
+}
+
+void CraneView3DTest::redrawsAtTheFrameRate() {
+  SKIP_WITHOUT_GL();
+  CraneView3D view;
+  view.resize(800, 600);
+  view.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&view));
+  // Samples at 60 Hz as the main window would send them, a swinging payload and a slewing jib.
+  double t = 0.0;
+  QTimer feeder;
+  QObject::connect(&feeder, &QTimer::timeout, &view, [&] {
+    t += 1.0 / 60.0;
+    view.setCraneState(Vec4(0.3 + 0.1 * std::sin(t), 0.5 * t, 0.15 * std::sin(4.4 * t),
+                            0.08 * std::cos(4.4 * t)),
+                       t);
+  });
+  feeder.start(16);
+  QTest::qWait(3000);
+  const double fps = view.measuredFps();
+  qInfo("measuredFps after 3 s at 800x600: %.1f (timer %d Hz)", fps, view.frameRate());
+  QVERIFY2(fps > 5.0, "the redraw timer does not drive the view");
+  QVERIFY2(fps < 75.0, "more frames than the 60 Hz timer asks for");
+}
+
+void CraneView3DTest::survivesANewGlContext() {
+  SKIP_WITHOUT_GL();
+  QWidget first;
+  first.resize(640, 480);
+  auto* view = new CraneView3D(&first);
+  view->resize(640, 480);
+  view->setCraneState(Vec4(0.4, -30 * kDeg, 0.0, 0.0), 0.0);
+  first.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&first));
+  QTest::qWait(100);
+  VERIFY_NOT_BLANK(view->grabFramebuffer());
+
+  // A new top-level window: Qt destroys the view's context and calls initializeGL again.
+  QWidget second;
+  second.resize(640, 480);
+  view->setParent(&second);
+  view->resize(640, 480);
+  view->show();
+  second.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&second));
+  QTest::qWait(100);
+  const QImage image = view->grabFramebuffer();
+  QVERIFY(image.save(outputPath("view3d-reparented.png")));
+  VERIFY_NOT_BLANK(image);
+}
+
+int main(int argc, char** argv) {
+  CraneView3D::installDefaultSurfaceFormat();  // before the QApplication, as the app does
+  QApplication app(argc, argv);
+  CraneView3DTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "crane_view_3d_test.moc"

@@ -1,0 +1,344 @@
+#include "main_window.h"
+
+#include <ctime>
+
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDesktopServices>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QScrollArea>
+#include <QSettings>
+#include <QShortcut>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QTimer>
+#include <QToolBar>
+#include <QUrl>
+#include <QVBoxLayout>
+
+#include "panels/connection_panel.h"
+#include "panels/metrics_panel.h"
+#include "panels/run_controls.h"
+#include "panels/simulator_panel.h"
+#include "plots/live_plot_panel.h"
+#include "ui_settings.h"
+#include "view3d/crane_view_3d.h"
+
+#ifndef CRANELAB_VERSION
+#define CRANELAB_VERSION "unknown"
+#endif
+
+namespace cranelab::ui {
+namespace {
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+QDockWidget* dock(const QString& title, const QString& name, QWidget* content, QMainWindow* w) {
+  auto* d = new QDockWidget(title, w);
+  d->setObjectName(name);  // QSettings restores dock positions by object name
+  d->setWidget(content);
+  d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  return d;
+}
+}  // namespace
+
+MainWindow::MainWindow(RuntimeLink& link, PresetIo presets, const MainWindowOptions& options,
+                       QWidget* parent)
+    : QMainWindow(parent), link_(link), options_(options) {
+  setWindowTitle(tr("CraneLab — tower crane control"));
+  tuning_ = new TuningPanel;
+  tuning_->setPresetIo(std::move(presets));
+  buildCentre();
+  buildDocks();
+  buildMenus();
+  installShortcuts();
+  wireSignals();
+  resize(1500, 950);
+  if (options_.restore_settings) restoreSettings();
+  link_.setParameters(tuning_->parameters());
+  if (options_.connect_simulator && !connection_->serialSelected()) connectSimulator();
+
+  frame_timer_ = new QTimer(this);
+  frame_timer_->setTimerType(Qt::PreciseTimer);
+  connect(frame_timer_, &QTimer::timeout, this, &MainWindow::onFrame);
+  frame_timer_->start(options_.frame_interval_ms);
+  status_timer_ = new QTimer(this);
+  connect(status_timer_, &QTimer::timeout, this, &MainWindow::onStatusTick);
+  status_timer_->start(200);
+  fps_clock_.start();
+  cpu_mark_s_ = threadCpuSeconds();
+  onStatusTick();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildCentre() {
+  auto* centre = new QWidget;
+  auto* layout = new QVBoxLayout(centre);
+  layout->setContentsMargins(2, 2, 2, 2);
+  fault_banner_ = new QLabel;
+  fault_banner_->setObjectName("faultBanner");
+  fault_banner_->setStyleSheet("background:#b00000; color:white; font-weight:bold; padding:6px;");
+  fault_banner_->setWordWrap(true);
+  fault_banner_->hide();
+  layout->addWidget(fault_banner_);
+  auto* split = new QSplitter(Qt::Horizontal);
+  split->setObjectName("centreSplitter");
+  if (options_.with_3d_view) {
+    view3d_ = new CraneView3D;
+    view3d_->setMinimumSize(420, 360);
+    view3d_->setToolTip(tr("Drag: orbit; right-drag: zoom; middle-drag: pan; Ctrl+R: reset view"));
+    split->addWidget(view3d_);
+  } else {
+    auto* placeholder = new QLabel(tr("3D view needs OpenGL (not available on this platform)"));
+    placeholder->setAlignment(Qt::AlignCenter);
+    split->addWidget(placeholder);
+  }
+  plots_ = new LivePlotPanel;
+  split->addWidget(plots_);
+  split->setStretchFactor(0, 5);
+  split->setStretchFactor(1, 4);
+  layout->addWidget(split, 1);
+  setCentralWidget(centre);
+}
+
+void MainWindow::buildDocks() {
+  run_ = new RunControls;
+  auto* bar = new QToolBar(tr("Run"));
+  bar->setObjectName("runToolbar");
+  bar->setMovable(false);
+  bar->addWidget(run_);
+  addToolBar(Qt::TopToolBarArea, bar);
+
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(tuning_);
+  scroll->setWidgetResizable(true);
+  scroll->setMinimumWidth(470);
+  addDockWidget(Qt::RightDockWidgetArea, dock(tr("Controller and gains"), "tuningDock", scroll, this));
+
+  auto* left = new QWidget;
+  auto* column = new QVBoxLayout(left);
+  connection_ = new ConnectionPanel;
+  metrics_ = new MetricsPanel;
+  simulator_ = new SimulatorPanel;
+  column->addWidget(connection_);
+  column->addWidget(metrics_);
+  column->addWidget(simulator_);
+  column->addStretch(1);
+  addDockWidget(Qt::LeftDockWidgetArea, dock(tr("Crane"), "craneDock", left, this));
+
+  status_label_ = new QLabel;
+  recording_label_ = new QLabel;
+  statusBar()->addWidget(status_label_, 1);
+  statusBar()->addPermanentWidget(recording_label_);
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("Export plots as PNG…"), QKeySequence(Qt::CTRL | Qt::Key_E), this, [this] { exportPlots(); });
+  file->addAction(tr("Open recordings folder"), this, [this] {
+    QDesktopServices::openUrl(QUrl::fromLocalFile(QString::fromStdString(link_.recordingFolder())));
+  });
+  file->addSeparator();
+  file->addAction(tr("Quit"), QKeySequence::Quit, this, &QWidget::close);
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addAction(tr("Reset 3D view"), QKeySequence(Qt::CTRL | Qt::Key_R), this, [this] {
+    if (view3d_) view3d_->resetView();
+  });
+  view->addAction(tr("Pause plots"), QKeySequence(Qt::CTRL | Qt::Key_P), this,
+                  [this] { plots_->setPaused(!plots_->paused()); });
+  view->addAction(tr("Auto-range plots"), QKeySequence(Qt::CTRL | Qt::Key_A), plots_, &LivePlotPanel::autoRange);
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("About CraneLab"), this, &MainWindow::showAbout);
+}
+
+void MainWindow::installShortcuts() {
+  // The emergency stop must work whatever has focus: application-wide shortcuts.
+  for (const QKeySequence& key : {QKeySequence(Qt::Key_Escape), QKeySequence(Qt::Key_Space)}) {
+    auto* sc = new QShortcut(key, this);
+    sc->setContext(Qt::ApplicationShortcut);
+    connect(sc, &QShortcut::activated, this, &MainWindow::emergencyStop);
+  }
+}
+
+void MainWindow::wireSignals() {
+  connect(tuning_, &TuningPanel::parametersChanged, this, [this](const RuntimeParameters& p) { link_.setParameters(p); });
+  connect(tuning_, &TuningPanel::moveRequested, this, [this](const RuntimeParameters& p) {
+    link_.setParameters(p);
+    move_.beginMove(p.setpoint);
+    metrics_->clearMetrics();
+    if (view3d_) view3d_->setTarget(p.setpoint[0], p.setpoint[1]);
+    if (link_.status().state == LoopState::kIdle) startRun();
+  });
+  connect(tuning_, &TuningPanel::presetError, this, [this](const QString& m) {
+    QMessageBox::warning(this, tr("Preset"), m);
+  });
+  connect(run_, &RunControls::startRequested, this, &MainWindow::startRun);
+  connect(run_, &RunControls::stopRequested, this, [this] { link_.stop(); });
+  connect(run_, &RunControls::resetRequested, this, [this] {
+    link_.reset();
+    fault_banner_->hide();
+    shown_fault_ = FaultCode::kNone;
+  });
+  connect(run_, &RunControls::emergencyStopRequested, this, &MainWindow::emergencyStop);
+  connect(connection_, &ConnectionPanel::connectSimulatorRequested, this, &MainWindow::connectSimulator);
+  connect(connection_, &ConnectionPanel::connectSerialRequested, this, &MainWindow::connectSerial);
+  connect(connection_, &ConnectionPanel::disconnectRequested, this, [this] { link_.disconnect(); });
+  connect(simulator_, &SimulatorPanel::pushRequested, this,
+          [this](Coord axis, double delta) { link_.pushPayload(axis, delta); });
+  connect(simulator_, &SimulatorPanel::optionsChanged, this, [this](const SimulatorOptions& o) {
+    std::string error;
+    if (link_.onSimulator() && !link_.setSimulatorOptions(o, &error))
+      statusBar()->showMessage(tr("Simulator options not applied: %1").arg(QString::fromStdString(error)), 8000);
+  });
+}
+
+void MainWindow::connectSimulator() {
+  std::string error;
+  if (!link_.connectSimulator(simulator_->options(), &error))
+    QMessageBox::warning(this, tr("Simulator"), QString::fromStdString(error));
+  link_.setParameters(tuning_->parameters());
+  if (view3d_) view3d_->setTarget(tuning_->parameters().setpoint[0], tuning_->parameters().setpoint[1]);
+}
+
+void MainWindow::connectSerial(const QString& path) {
+  std::string error;
+  if (path.isEmpty()) {
+    QMessageBox::warning(this, tr("Serial port"), tr("Type or choose a serial port first (e.g. /dev/ttyACM0)."));
+    return;
+  }
+  if (!link_.connectSerial(path.toStdString(), &error)) {
+    QMessageBox::warning(this, tr("Serial port"), tr("Could not connect to %1:\n%2").arg(path, QString::fromStdString(error)));
+    return;
+  }
+  link_.setParameters(tuning_->parameters());
+}
+
+void MainWindow::startRun() {
+  if (!move_.active()) move_.beginMove(tuning_->parameters().setpoint);
+  link_.setParameters(tuning_->parameters());
+  link_.start();
+}
+
+void MainWindow::emergencyStop() {
+  link_.emergencyStop();
+  statusBar()->showMessage(tr("EMERGENCY STOP: PWM zero, latched until Reset"), 10000);
+}
+
+void MainWindow::onFrame() {
+  drained_.clear();
+  link_.drainTelemetry(&drained_);
+  if (!drained_.empty()) {
+    plots_->appendSamples(drained_);
+    move_.add(drained_);
+    if (view3d_) view3d_->setCraneState(drained_.back().q, drained_.back().t_s);
+  }
+  plots_->refresh();
+  measureFrameRate();
+}
+
+void MainWindow::measureFrameRate() {
+  ++frames_;
+  const qint64 ms = fps_clock_.elapsed();
+  if (ms < 1000) return;
+  const double now_cpu = threadCpuSeconds();
+  plot_fps_ = frames_ * 1000.0 / ms;
+  gui_cpu_ = (now_cpu - cpu_mark_s_) * 1000.0 / ms;
+  frames_ = 0;
+  cpu_mark_s_ = now_cpu;
+  fps_clock_.restart();
+}
+
+void MainWindow::onStatusTick() {
+  const bool connected = link_.connected();
+  const LoopStatus s = link_.status();
+  run_->showState(connected, s.state);
+  connection_->showStatus(connected, QString::fromStdString(link_.backendName()), s, link_.counters());
+  simulator_->setEnabled(connected && link_.onSimulator());
+  showFaultOnce(s);
+  if (move_.hasData() && (s.state == LoopState::kRunning || last_state_ == LoopState::kRunning))
+    metrics_->showMetrics(move_.metrics(), move_.elapsed());
+  last_state_ = s.state;
+  const double fps3d = view3d_ ? view3d_->measuredFps() : 0.0;
+  status_label_->setText(tr("%1 | loop p99 %2 µs, %3 overruns | plots %4 fps, 3D %5 fps")
+                             .arg(connected ? QString::fromUtf8(loopStateName(s.state)) : tr("not connected"))
+                             .arg(s.period.p99_us, 0, 'f', 0)
+                             .arg(s.overruns)
+                             .arg(plot_fps_, 0, 'f', 0)
+                             .arg(fps3d, 0, 'f', 0));
+  const QString rec = QString::fromStdString(link_.currentRecording());
+  recording_label_->setText(rec.isEmpty() ? tr("not recording") : tr("recording: %1").arg(rec));
+}
+
+void MainWindow::showFaultOnce(const LoopStatus& s) {
+  const bool latched = s.state == LoopState::kFault || s.state == LoopState::kEstopped;
+  if (!latched) {
+    shown_fault_ = FaultCode::kNone;
+    fault_banner_->hide();
+    return;
+  }
+  if (s.fault == shown_fault_) return;  // shown already: no flood
+  shown_fault_ = s.fault;
+  QString text = QString::fromUtf8(faultMessage(s.fault));
+  if (s.fault_detail[0]) text += QStringLiteral(": ") + QString::fromUtf8(s.fault_detail);
+  fault_banner_->setText(tr("%1 — %2. The drives are off; press Reset (F8) to continue.")
+                             .arg(s.state == LoopState::kEstopped ? tr("EMERGENCY STOP") : tr("FAULT"), text));
+  fault_banner_->show();
+}
+
+void MainWindow::exportPlots(const QString& given) {
+  QString path = given;
+  if (path.isEmpty()) path = QFileDialog::getSaveFileName(this, tr("Export plots"), "cranelab-plots.png", "PNG (*.png)");
+  if (path.isEmpty()) return;
+  if (!plots_->renderImage().save(path, "PNG"))
+    QMessageBox::warning(this, tr("Export plots"), tr("Could not write %1").arg(path));
+}
+
+void MainWindow::showAbout() {
+  QMessageBox::about(this, tr("About CraneLab"),
+                     tr("<b>CraneLab %1</b><p>Operator and lab program for a laboratory tower crane: "
+                        "SMC and ISMC after \"Robust integral sliding mode control of tower cranes\", "
+                        "on a simulator or the real crane over serial.</p>")
+                         .arg(CRANELAB_VERSION));
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (options_.restore_settings) saveSettings();
+  frame_timer_->stop();
+  status_timer_->stop();
+  link_.disconnect();  // stops the loop safely: duty to zero, drives off
+  e->accept();
+}
+
+void MainWindow::restoreSettings() {
+  QSettings s;
+  restoreGeometry(s.value("window/geometry").toByteArray());
+  restoreState(s.value("window/state").toByteArray());
+  plots_->setWindowSeconds(s.value("plots/window_s", 30.0).toDouble());
+  connection_->setSerialSelected(s.value("connection/serial", false).toBool());
+  connection_->setSerialPath(s.value("connection/path").toString());
+  simulator_->setOptions(loadSimulatorOptions(s));
+  RuntimeParameters p = tuning_->parameters();
+  loadTuning(s, &p, tuning_);
+  tuning_->setParameters(p);
+}
+
+void MainWindow::saveSettings() const {
+  QSettings s;
+  s.setValue("window/geometry", saveGeometry());
+  s.setValue("window/state", saveState());
+  s.setValue("plots/window_s", plots_->windowSeconds());
+  s.setValue("connection/serial", connection_->serialSelected());
+  s.setValue("connection/path", connection_->serialPath());
+  saveSimulatorOptions(&s, simulator_->options());
+  saveTuning(&s, *tuning_);
+}
+
+}  // namespace cranelab::ui

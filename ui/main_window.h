@@ -1,0 +1,99 @@
+#pragma once
+// The operator's main window: 3D crane, live plots, knobs with the stability indicator,
+// connection, run controls with the emergency stop, metrics of the last move, simulator
+// extras. The GUI thread never blocks on the loop: a frame timer drains the telemetry
+// and redraws; a slower timer reads the loop's status.
+#include <QElapsedTimer>
+#include <QMainWindow>
+
+#include "runtime/fault.h"
+#include "session/move_tracker.h"
+#include "session/runtime_link.h"
+#include "tuning/tuning_panel.h"
+
+class QLabel;
+class QTimer;
+
+namespace cranelab::ui {
+
+class CraneView3D;
+class ConnectionPanel;
+class LivePlotPanel;
+class MetricsPanel;
+class RunControls;
+class SimulatorPanel;
+
+struct MainWindowOptions {
+  bool with_3d_view = true;          ///< false where no GL is available (offscreen tests)
+  bool connect_simulator = true;     ///< connect to the built-in simulator at start-up
+  bool restore_settings = true;      ///< QSettings: layout, last gains, connection
+  int frame_interval_ms = 16;        ///< drain + redraw timer (~60 Hz)
+};
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  MainWindow(RuntimeLink& link, PresetIo presets, const MainWindowOptions& options = {},
+             QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  TuningPanel* tuningPanel() const { return tuning_; }
+  RunControls* runControls() const { return run_; }
+  LivePlotPanel* plots() const { return plots_; }
+  CraneView3D* view3d() const { return view3d_; }
+  MetricsPanel* metricsPanel() const { return metrics_; }
+  QLabel* faultBanner() const { return fault_banner_; }
+  /// Plot refreshes per second over the last second.
+  double plotFps() const { return plot_fps_; }
+  /// Fraction of one core the GUI thread used over the last second.
+  double guiCpuFraction() const { return gui_cpu_; }
+
+ public slots:
+  void startRun();
+  void emergencyStop();
+  void exportPlots(const QString& path = {});
+  void showAbout();
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+
+ private:
+  void buildCentre();
+  void buildDocks();
+  void buildMenus();
+  void installShortcuts();
+  void wireSignals();
+  void restoreSettings();
+  void saveSettings() const;
+  void connectSimulator();
+  void connectSerial(const QString& path);
+  void onFrame();
+  void onStatusTick();
+  void showFaultOnce(const LoopStatus& s);
+  void measureFrameRate();
+
+  RuntimeLink& link_;
+  MainWindowOptions options_;
+  TuningPanel* tuning_ = nullptr;
+  RunControls* run_ = nullptr;
+  LivePlotPanel* plots_ = nullptr;
+  CraneView3D* view3d_ = nullptr;
+  ConnectionPanel* connection_ = nullptr;
+  MetricsPanel* metrics_ = nullptr;
+  SimulatorPanel* simulator_ = nullptr;
+  QLabel* fault_banner_ = nullptr;
+  QLabel* status_label_ = nullptr;
+  QLabel* recording_label_ = nullptr;
+  QTimer* frame_timer_ = nullptr;
+  QTimer* status_timer_ = nullptr;
+  std::vector<TelemetrySample> drained_;
+  MoveTracker move_;
+  FaultCode shown_fault_ = FaultCode::kNone;
+  LoopState last_state_ = LoopState::kIdle;
+  int frames_ = 0;
+  double plot_fps_ = 0.0, gui_cpu_ = 0.0;
+  double cpu_mark_s_ = 0.0;
+  QElapsedTimer fps_clock_;
+};
+
+}  // namespace cranelab::ui

@@ -1,0 +1,57 @@
+#pragma once
+// What the GUI may do with the runtime: the only way in from ui/ (implemented in app/,
+// which knows the hal backends). Every call returns at once; none blocks on the loop
+// or on I/O. drainTelemetry() has one caller, the GUI thread, at frame rate.
+#include <string>
+#include <vector>
+
+#include "runtime/hardware_interface.h"
+#include "runtime/loop_status.h"
+#include "runtime/parameter_exchange.h"
+#include "runtime/telemetry_ring.h"
+
+namespace cranelab::ui {
+
+/// Teaching switches of the built-in simulator.
+struct SimulatorOptions {
+  bool friction = true;             ///< friction in the simulated plant
+  double payload_mass_scale = 1.0;  ///< model mismatch: simulated payload / nominal payload
+  bool sensor_noise = false;        ///< encoder noise on top of the quantisation
+};
+
+class RuntimeLink {
+ public:
+  virtual ~RuntimeLink() = default;
+
+  /// Connects to the simulator or a serial device; on failure returns false and a reason.
+  virtual bool connectSimulator(const SimulatorOptions& options, std::string* error) = 0;
+  virtual bool connectSerial(const std::string& path, std::string* error) = 0;
+  /// Stops the loop safely (duty to zero) and releases the backend.
+  virtual void disconnect() = 0;
+  virtual bool connected() const = 0;
+  virtual bool onSimulator() const = 0;
+  virtual std::string backendName() const = 0;
+
+  virtual void start() = 0;
+  virtual void stop() = 0;
+  virtual void reset() = 0;
+  virtual void emergencyStop() = 0;
+
+  virtual void setParameters(const RuntimeParameters& p) = 0;
+  virtual RuntimeParameters parameters() const = 0;
+  virtual LoopStatus status() const = 0;
+  virtual LinkCounters counters() const = 0;
+  /// Moves every new telemetry sample into `out` (appending); returns how many.
+  virtual std::size_t drainTelemetry(std::vector<TelemetrySample>* out) = 0;
+
+  /// Simulator only (ignored otherwise): a push on the payload's swing, rad/s.
+  virtual void pushPayload(Coord axis, double delta_rad_per_s) = 0;
+  /// Simulator only: new teaching switches, applied from the current simulated state.
+  virtual bool setSimulatorOptions(const SimulatorOptions& options, std::string* error) = 0;
+  /// Where runs are recorded (a folder), for the UI to show.
+  virtual std::string recordingFolder() const = 0;
+  /// The file the current (or last) run is recorded to; empty if none.
+  virtual std::string currentRecording() const = 0;
+};
+
+}  // namespace cranelab::ui
