@@ -93,6 +93,10 @@ void MainWindow::buildCentre() {
   split->setObjectName("centreSplitter");
   if (options_.with_3d_view) {
     view3d_ = new CraneView3D;
+    // One clock for the whole window: the 3D view repaints on the frame timer together
+    // with the plots, so each frame composes the GL window once (with software GL the
+    // composition of the whole window is what costs).
+    view3d_->setFrameRate(0);
     view3d_->setMinimumSize(420, 360);
     view3d_->setToolTip(tr("Drag: orbit; right-drag: zoom; middle-drag: pan; Ctrl+R: reset view"));
     split->addWidget(view3d_);
@@ -241,6 +245,7 @@ void MainWindow::onFrame() {
     if (view3d_) view3d_->setCraneState(drained_.back().q, drained_.back().t_s);
   }
   plots_->refresh();
+  if (view3d_) view3d_->update();
   measureFrameRate();
 }
 

@@ -142,6 +142,7 @@ int runRealTime(const std::vector<std::string>& args, std::ostream& out, std::os
   config.version = CRANELAB_VERSION;
   config.auto_record = !o.record_path.empty();
   config.loop.timing = o.free_run ? LoopTiming::kFreeRun : LoopTiming::kRealTime;
+  if (o.free_run) config.loop.realtime_priority = 0;  // a busy FIFO thread would starve the machine
   app::RuntimeSession session(config);
   if (!o.record_path.empty()) session.recordNextRunTo(o.record_path);
   session.setParameters(o.params);
@@ -152,6 +153,14 @@ int runRealTime(const std::vector<std::string>& args, std::ostream& out, std::os
     err << "cranelab run: cannot connect to " << (o.backend == "sim" ? "the simulator" : o.serial_path) << ": "
         << error << "\n";
     return 4;
+  }
+  // Let the link settle with the drives off: idle steps send zero commands, which feed
+  // the device's watchdog, so its flag is clear when the drives come on.
+  const auto settle_until = std::chrono::steady_clock::now() + std::chrono::milliseconds(300);
+  while (std::chrono::steady_clock::now() < settle_until) {
+    std::vector<TelemetrySample> discard;
+    session.drainTelemetry(&discard);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   g_interrupted.store(false);
   std::signal(SIGINT, onSignal);

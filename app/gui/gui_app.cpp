@@ -25,6 +25,7 @@ struct GuiOptions {
   double quit_after_s = 0;
   double move_after_s = -1;  ///< press Move after this long (demo / screenshot)
   bool no_settings = false;
+  bool no_3d = false;
 };
 
 ui::PresetIo presetIo() {
@@ -61,6 +62,7 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   ap.option("--move-after", "S", "press Move after S seconds", [&](const std::string& f, const std::string& v) {
     o.move_after_s = cli::parseNumber(f, v, 0, 86400, "seconds in [0, 86400]");
   });
+  ap.flag("--no-3d", "no 3D view (remote desktops without OpenGL; benchmarks)", [&] { o.no_3d = true; });
   ap.flag("--no-settings", "neither restore nor save the window's settings", [&] { o.no_settings = true; });
   ap.parse(args);
   return o;
@@ -75,7 +77,9 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
     std::cerr << "cranelab gui: " << e.message << "\n";
     return 2;
   }
-  ui::CraneView3D::installDefaultSurfaceFormat();  // before QApplication: OSG needs a compatibility profile
+  // Before QApplication: OSG needs a compatibility profile. No multisampling: with
+  // software GL (llvmpipe) 4x MSAA costs ~40 ms a frame (25 fps) against ~13 ms (60 fps).
+  ui::CraneView3D::installDefaultSurfaceFormat(0);
   QApplication app(argc, argv);
   QApplication::setOrganizationName("CraneLab");
   QApplication::setApplicationName("CraneLab");
@@ -86,6 +90,7 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
   app::RuntimeSession session(config);
   ui::MainWindowOptions options;
   options.restore_settings = !o.no_settings;
+  options.with_3d_view = !o.no_3d;
   ui::MainWindow window(session, presetIo(), options);
   window.show();
 

@@ -124,7 +124,8 @@ bool RunRecorder::failed() const {
 std::string defaultRecordingFolder() {
   const QByteArray env = qgetenv("CRANELAB_RECORDINGS_DIR");
   if (!env.isEmpty()) return env.toStdString();
-  return (QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/recordings").toStdString();
+  return (QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation) + "/CraneLab/recordings")
+      .toStdString();
 }
 
 std::string newRecordingPath(const std::string& folder, const std::string& backend) {

@@ -57,7 +57,7 @@ class RunRecorder {
 };
 
 /// The folder where the GUI records runs: $CRANELAB_RECORDINGS_DIR if set, else
-/// <QStandardPaths::AppDataLocation>/recordings (~/.local/share/CraneLab/recordings).
+/// <QStandardPaths::GenericDataLocation>/CraneLab/recordings (~/.local/share/CraneLab/recordings).
 std::string defaultRecordingFolder();
 /// A fresh file name in `folder`: run-YYYYMMDD-HHMMSS[-N]-BACKEND.csv.
 std::string newRecordingPath(const std::string& folder, const std::string& backend);

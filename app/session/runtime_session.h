@@ -17,9 +17,17 @@ class SimulatorBackend;
 
 namespace cranelab::app {
 
+/// The loop runs at SCHED_FIFO priority when the system grants it (root or CAP_SYS_NICE):
+/// on a 2-core machine the GUI's software GL would otherwise delay its wake-ups by ms.
+inline LoopConfig defaultSessionLoop() {
+  LoopConfig c;
+  c.realtime_priority = 80;
+  return c;
+}
+
 struct SessionConfig {
   CraneParameters params;                  ///< simulated crane and the controller's nominal model
-  LoopConfig loop;                         ///< period, pacing, estimator, nominal model
+  LoopConfig loop = defaultSessionLoop();  ///< period, pacing, estimator, nominal model
   std::string recording_folder;            ///< empty: recording::defaultRecordingFolder()
   bool auto_record = true;
   CraneState simulator_initial = [] {

@@ -120,9 +120,11 @@ HwResult SerialBackend::read(double t, double, SensorFrame* out) {
 }
 
 HwResult SerialBackend::write(double, double, const ActuatorCommand& command) {
-  if (!active_) return HwResult::error("write() while " + name_ + " is not active");
+  if (!configured_) return HwResult::error("write() before configure() on " + name_);
   if (linkState() != LinkState::kConnected) return linkError();
-  queueCommand(command);
+  // Drives off (configured, not active): the loop still writes every step, and zero
+  // duties keep the device's 50 ms watchdog fed, so its flag is clear at start().
+  queueCommand(active_ ? command : ActuatorCommand{});
   return HwResult::okay();
 }
 

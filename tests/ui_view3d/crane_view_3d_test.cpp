@@ -1,6 +1,7 @@
 // Tests of the 3-D crane view: its geometry against docs/model.md (no GL), and rendering under
-// a real X server (xvfb-run): the image is not blank, it changes when the jib slews, the timer
-// drives the frame rate, and the view survives a new GL context (re-parenting).
+// a real X server (xvfb-run): the image is not blank, it changes when the jib slews, the mouse
+// orbits the camera and resetView() brings it back, the timer drives the frame rate, and the view
+// survives a new GL context (re-parenting) with its multisampling.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -9,6 +10,8 @@
 #include <QGuiApplication>
 #include <QHash>
 #include <QImage>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QTest>
 #include <QTimer>
 #include <QWidget>
@@ -90,10 +93,10 @@ QString blankReason(const QImage& image) {
   return {};
 }
 
-#define VERIFY_NOT_BLANK(image)                  \
-  do {                                           \
-    const QString why = blankReason(image);      \
-    QVERIFY2(why.isEmpty(), qPrintable(why));    \
+#define VERIFY_NOT_BLANK(image)               \
+  do {                                        \
+    const QString why = blankReason(image);   \
+    QVERIFY2(why.isEmpty(), qPrintable(why)); \
   } while (false)
 
 bool glPlatformAvailable() {
@@ -101,13 +104,25 @@ bool glPlatformAvailable() {
   return platform != QLatin1String("offscreen") && platform != QLatin1String("minimal");
 }
 
-#define SKIP_WITHOUT_GL()                                                                  \
-  if (!glPlatformAvailable())                                                              \
-  QSKIP("QOpenGLWidget needs a real X server (run under xvfb-run); platform is offscreen " \
-        "or minimal")
+// QSKIP returns from the test function, so this must be a macro.
+#define SKIP_WITHOUT_GL()                                                            \
+  do {                                                                               \
+    if (!glPlatformAvailable()) QSKIP("QOpenGLWidget needs an X server (xvfb-run)"); \
+  } while (false)
 
 QString outputPath(const char* name) {
   return QStringLiteral(CRANELAB_VIEW3D_OUTPUT_DIR "/") + QLatin1String(name);
+}
+
+// The sample count of the framebuffer the view renders into.
+int framebufferSamples(CraneView3D& view) {
+  view.makeCurrent();
+  QOpenGLFunctions* gl = view.context()->functions();
+  gl->glBindFramebuffer(GL_FRAMEBUFFER, view.defaultFramebufferObject());
+  GLint samples = -1;
+  gl->glGetIntegerv(GL_SAMPLES, &samples);
+  view.doneCurrent();
+  return samples;
 }
 
 // About one second of motion into q_end (slewing, the trolley travelling, a decaying swing), fed
@@ -137,6 +152,7 @@ class CraneView3DTest : public QObject {
   void trailKeepsOnlyItsWindow();
   void trailRestartsWhenTimeGoesBack();
   void rendersRecognisableCraneAndFollowsTheJib();
+  void mouseOrbitsAndResetViewReturns();
   void redrawsAtTheFrameRate();
   void survivesANewGlContext();
 };
@@ -153,9 +169,9 @@ void CraneView3DTest::poseMatchesModelGeometry() {
     const Eigen::Vector3d cable = pose.payload - pose.trolley;
     QVERIFY(std::abs(cable.norm() - kL) < 1e-12);
     QVERIFY((pose.payload_rotation * Eigen::Vector3d(0, 0, -kL) - cable).norm() < 1e-12);
-    QVERIFY((pose.payload_rotation.transpose() * pose.payload_rotation -
-             Eigen::Matrix3d::Identity())
-                .norm() < 1e-12);
+    QVERIFY(
+        (pose.payload_rotation.transpose() * pose.payload_rotation - Eigen::Matrix3d::Identity())
+            .norm() < 1e-12);
   }
 }
 
@@ -211,6 +227,29 @@ void CraneView3DTest::rendersRecognisableCraneAndFollowsTheJib() {
   QVERIFY2(changed > 0.01, "slewing the jib by 90 degrees barely changed the image");
 }
 
+void CraneView3DTest::mouseOrbitsAndResetViewReturns() {
+  SKIP_WITHOUT_GL();
+  CraneView3D view;
+  view.setFrameRate(0);  // frames only from grabFramebuffer(): the camera moves only when told
+  view.resize(800, 600);
+  view.setCraneState(Vec4(0.3, 45 * kDeg, 0.0, 0.0), 0.0);
+  view.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&view));
+  const QImage home = view.grabFramebuffer();
+
+  QTest::mousePress(&view, Qt::LeftButton, {}, QPoint(400, 300));
+  for (int i = 1; i <= 10; ++i) QTest::mouseMove(&view, QPoint(400 + 20 * i, 300));
+  QTest::mouseRelease(&view, Qt::LeftButton, {}, QPoint(600, 300));
+  const QImage orbited = view.grabFramebuffer();
+  const double orbit_change = changedFraction(home, orbited);
+  qInfo("a 200 px left drag changed %.2f %% of the pixels", 100.0 * orbit_change);
+  QVERIFY2(orbit_change > 0.02, "dragging with the left button did not orbit the camera");
+
+  view.resetView();
+  const double residual = changedFraction(home, view.grabFramebuffer());
+  QVERIFY2(residual < 0.001, "resetView() did not return to the default camera");
+}
+
 void CraneView3DTest::redrawsAtTheFrameRate() {
   SKIP_WITHOUT_GL();
   CraneView3D view;
@@ -222,9 +261,9 @@ void CraneView3DTest::redrawsAtTheFrameRate() {
   QTimer feeder;
   QObject::connect(&feeder, &QTimer::timeout, &view, [&] {
     t += 1.0 / 60.0;
-    view.setCraneState(Vec4(0.3 + 0.1 * std::sin(t), 0.5 * t, 0.15 * std::sin(4.4 * t),
-                            0.08 * std::cos(4.4 * t)),
-                       t);
+    view.setCraneState(
+        Vec4(0.3 + 0.1 * std::sin(t), 0.5 * t, 0.15 * std::sin(4.4 * t), 0.08 * std::cos(4.4 * t)),
+        t);
   });
   feeder.start(16);
   QTest::qWait(3000);
@@ -245,6 +284,7 @@ void CraneView3DTest::survivesANewGlContext() {
   QVERIFY(QTest::qWaitForWindowExposed(&first));
   QTest::qWait(100);
   VERIFY_NOT_BLANK(view->grabFramebuffer());
+  const int samples = framebufferSamples(*view);
 
   // A new top-level window: Qt destroys the view's context and calls initializeGL again.
   QWidget second;
@@ -258,6 +298,8 @@ void CraneView3DTest::survivesANewGlContext() {
   const QImage image = view->grabFramebuffer();
   QVERIFY(image.save(outputPath("view3d-reparented.png")));
   VERIFY_NOT_BLANK(image);
+  // Qt 6.4 drops the sample count when it re-creates the context; the view asks again.
+  QCOMPARE(framebufferSamples(*view), samples);
 }
 
 int main(int argc, char** argv) {

@@ -276,8 +276,9 @@ void addTowerHead(MeshBuilder& mesh) {
 osg::ref_ptr<osg::Geode> makePendants() {
   osg::ref_ptr<osg::Vec3Array> lines = new osg::Vec3Array;
   const osg::Vec3 apex(0, 0, kApex);
-  for (const auto& anchor : {osg::Vec3(0.45f, 0, kJibTop), osg::Vec3(kCounterJibEnd, 0.03f, kJibBottom),
-                             osg::Vec3(kCounterJibEnd, -0.03f, kJibBottom)}) {
+  for (const auto& anchor :
+       {osg::Vec3(0.45f, 0, kJibTop), osg::Vec3(kCounterJibEnd, 0.03f, kJibBottom),
+        osg::Vec3(kCounterJibEnd, -0.03f, kJibBottom)}) {
     lines->push_back(apex);
     lines->push_back(anchor);
   }
@@ -306,7 +307,7 @@ osg::ref_ptr<osg::Group> makeJibAssembly() {
 osg::ref_ptr<osg::Geode> makeTrolley() {
   MeshBuilder mesh;
   mesh.addBox(osg::Vec3(0, 0, kJibBottom + 0.006f), osg::Vec3(0.028f, 0.042f, 0.011f));
-  mesh.addBox(osg::Vec3(0, 0, kRail - 0.002f + 0.004f), osg::Vec3(0.012f, 0.012f, 0.006f));
+  mesh.addBox(osg::Vec3(0, 0, kRail + 0.002f), osg::Vec3(0.012f, 0.012f, 0.006f));
   return solid(mesh, kSteel, 40.0f);
 }
 
@@ -389,10 +390,10 @@ CraneScene::CraneScene() : root_(new osg::Group) {
 CameraHome CraneScene::home() {
   // From the −y side, a little towards +x and ~30° up: θ = 0 points to the right, and the jib
   // stays readable (not end-on) over most of its rotation.
-  const osg::Vec3d center(0.05, 0.12, 0.55);
+  const osg::Vec3d center(0.05, 0.12, 0.62);
   osg::Vec3d towards_eye(0.3, -1.0, 0.65);
   towards_eye.normalize();
-  return {center + towards_eye * 2.8, center, osg::Vec3d(0, 0, 1)};
+  return {center + towards_eye * 3.1, center, osg::Vec3d(0, 0, 1)};
 }
 
 osg::Vec4 CraneScene::background() {

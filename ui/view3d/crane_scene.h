@@ -42,11 +42,11 @@ class CraneScene {
   void addTrail();
 
   osg::ref_ptr<osg::Group> root_;
-  osg::ref_ptr<osg::MatrixTransform> slewing_;   // rotates by θ about the tower axis
-  osg::ref_ptr<osg::MatrixTransform> trolley_;   // child of slewing_, moves by x along the jib
-  osg::ref_ptr<osg::MatrixTransform> cable_;     // unit cable scaled to L along the pendulum
-  osg::ref_ptr<osg::MatrixTransform> payload_;   // the pendulum frame at the payload
-  osg::ref_ptr<osg::MatrixTransform> shadow_;    // a soft disc on the floor under the payload
+  osg::ref_ptr<osg::MatrixTransform> slewing_;  // rotates by θ about the tower axis
+  osg::ref_ptr<osg::MatrixTransform> trolley_;  // child of slewing_, moves by x along the jib
+  osg::ref_ptr<osg::MatrixTransform> cable_;    // unit cable scaled to L along the pendulum
+  osg::ref_ptr<osg::MatrixTransform> payload_;  // the pendulum frame at the payload
+  osg::ref_ptr<osg::MatrixTransform> shadow_;   // a soft disc on the floor under the payload
   osg::ref_ptr<osg::MatrixTransform> target_floor_;
   osg::ref_ptr<osg::MatrixTransform> target_ring_;
   osg::ref_ptr<osg::Geometry> trail_;

@@ -6,6 +6,7 @@
 #include <QCoreApplication>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <QWheelEvent>
@@ -67,6 +68,10 @@ struct CraneView3D::Impl {
   view3d::PayloadTrail trail;
   bool scene_dirty = true;
 
+  // Samples of the framebuffer Qt gave us, asked for again when Qt re-creates the context
+  // (see CraneView3D::event).
+  int framebuffer_samples = 0;
+
   QTimer timer;
   int frame_rate_hz = 0;
   view3d::FrameRateCounter frames;
@@ -113,8 +118,7 @@ void CraneView3D::Impl::applyStateToScene() {
   if (!scene_dirty) return;
   scene.setPose(view3d::cranePose(q, cable_length_m));
   if (has_target) {
-    scene.setTarget(
-        view3d::restingPayloadPosition(target_x_m, target_theta_rad, cable_length_m));
+    scene.setTarget(view3d::restingPayloadPosition(target_x_m, target_theta_rad, cable_length_m));
   } else {
     scene.hideTarget();
   }
@@ -138,6 +142,11 @@ void CraneView3D::installDefaultSurfaceFormat(int samples) {
   if (QCoreApplication::instance() != nullptr) {
     qWarning("CraneView3D::installDefaultSurfaceFormat: call it before the QApplication exists");
   }
+  // Multisampling triples llvmpipe's CPU time per frame: let a benchmark or a software-rendered
+  // machine switch it without a rebuild.
+  bool from_environment = false;
+  const int env_samples = qEnvironmentVariableIntValue("CRANELAB_GL_SAMPLES", &from_environment);
+  if (from_environment) samples = env_samples;
   QSurfaceFormat format;
   format.setRenderableType(QSurfaceFormat::OpenGL);
   // A core profile renders only the clear colour: OSG 3.6 here uses fixed-function GL.
@@ -228,6 +237,10 @@ void CraneView3D::initializeGL() {
 void CraneView3D::resizeGL(int w, int h) {
   const double ratio = devicePixelRatioF();
   impl_->resize(qRound(w * ratio), qRound(h * ratio));
+  // Qt has just (re)created and bound the widget's framebuffer.
+  GLint samples = 0;
+  context()->functions()->glGetIntegerv(GL_SAMPLES, &samples);
+  impl_->framebuffer_samples = samples;
 }
 
 void CraneView3D::paintGL() {
@@ -248,6 +261,20 @@ void CraneView3D::teardownViewer() {
   impl_->viewer = nullptr;
   impl_->window = nullptr;
   doneCurrent();
+}
+
+bool CraneView3D::event(QEvent* event) {
+  const bool result = QOpenGLWidget::event(event);
+  // Qt 6.4 clears the sample count of the requested format when it creates the context, so the
+  // context it re-creates after re-parenting would render without multisampling. When the
+  // window change left the view uninitialized (it is hidden until shown again), ask again.
+  if (event->type() == QEvent::WindowChangeInternal && !isValid() &&
+      impl_->framebuffer_samples > 0) {
+    QSurfaceFormat requested = format();
+    requested.setSamples(impl_->framebuffer_samples);
+    setFormat(requested);
+  }
+  return result;
 }
 
 void CraneView3D::mousePressEvent(QMouseEvent* event) {

@@ -29,6 +29,8 @@ class CraneView3D : public QOpenGLWidget {
   /// Sets the default QSurfaceFormat the view needs: OpenSceneGraph 3.6 (Debian) is
   /// fixed-function GL, so a compatibility profile (2.1), depth 24, stencil 8, and `samples`
   /// for multisample antialiasing (0 to disable). Call it before the QApplication exists.
+  /// The environment variable CRANELAB_GL_SAMPLES, when set to an integer, overrides `samples`
+  /// (on llvmpipe 4 samples cost ~3x the CPU time per frame of none).
   static void installDefaultSurfaceFormat(int samples = 4);
 
   /// The latest sample: q = [x (m), θ (rad), α (rad), β (rad)] at time_s (s, the sample's own
@@ -66,6 +68,7 @@ class CraneView3D : public QOpenGLWidget {
   void mouseReleaseEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
+  bool event(QEvent* event) override;
 
  private:
   void teardownViewer();

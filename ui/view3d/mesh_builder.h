@@ -25,8 +25,8 @@ class MeshBuilder {
   osg::ref_ptr<osg::Geometry> build() const;
 
  private:
-  void addTriangle(const osg::Vec3& a, const osg::Vec3& b, const osg::Vec3& c,
-                   const osg::Vec3& na, const osg::Vec3& nb, const osg::Vec3& nc);
+  void addTriangle(const osg::Vec3& a, const osg::Vec3& b, const osg::Vec3& c, const osg::Vec3& na,
+                   const osg::Vec3& nb, const osg::Vec3& nc);
   void addQuad(const osg::Vec3& a, const osg::Vec3& b, const osg::Vec3& c, const osg::Vec3& d,
                const osg::Vec3& normal);
   void addCap(const osg::Vec3& center, const osg::Vec3& u, const osg::Vec3& v,
