@@ -26,6 +26,7 @@ SimulatorBackend::SimulatorBackend(const SimulatorConfig& config)
 
 HwResult SimulatorBackend::configure() {
   if (!(config_.payload_mass_scale > 0.0)) return HwResult::error("payload mass scale must be > 0");
+  if (!(config_.max_step_s > 0.0)) return HwResult::error("max_step_s must be > 0");
   state_ = config_.initial;
   sensors_.reset(state_.q);
   active_ = false;
@@ -63,7 +64,11 @@ HwResult SimulatorBackend::write(double, double dt, const ActuatorCommand& comma
   applyPendingImpulses();
   HeldInput input;  // coasting: zero force in ideal mode
   if (active_) input.duty = command.duty.cwiseMax(-1.0).cwiseMin(1.0);
-  if (dt > 0.0) state_ = (active_ ? driven_ : coasting_).step(state_, input, dt);
+  const Plant& plant = active_ ? driven_ : coasting_;
+  if (dt > 0.0) {
+    const int substeps = std::max(1, static_cast<int>(std::ceil(dt / config_.max_step_s - 1e-9)));
+    for (int i = 0; i < substeps; ++i) state_ = plant.step(state_, input, dt / substeps);
+  }
   sensors_.sample(state_.q);
   return HwResult::okay();
 }

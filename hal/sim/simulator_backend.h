@@ -10,6 +10,11 @@
 // now) with the true velocities offered as a VelocitySource, so that the loop can
 // bypass its estimator (LoopConfig::velocity_source = &backend).
 //
+// A step longer than max_step_s (a loop that overran and skipped periods) is
+// integrated in equal sub-steps no longer than that, with the duty held throughout,
+// as the amplifier would hold it; one RK4 step of tens of milliseconds would be
+// unstable against the drives' ~16 ms back-EMF time constant.
+//
 // Deactivated drives coast: the amplifier is off, so no back-EMF braking either,
 // only friction. Limit switches close at the configured positions (defaults outside
 // the software travel limits). A swing impulse (a sudden change of alpha' or beta',
@@ -37,6 +42,7 @@ struct SimulatorConfig {
   CraneState initial;
   SensorModelConfig sensors;
   bool ideal_sensing = false;  ///< exact, undelayed positions; velocities() is the truth
+  double max_step_s = 0.001;   ///< longest single RK4 step of the plant
   /// Positions at which the limit switches close [min, max]; +-inf for none.
   Vec2 x_limit_switch_m{-0.01, 0.60};
   Vec2 theta_limit_switch_rad{-std::numeric_limits<double>::infinity(),

@@ -2,8 +2,8 @@
 //
 //   loop_bench [--seconds N] [--priority P]
 //
-// Runs the paper's manoeuvre (ISMC, 0.3 m / 135 deg) for N seconds (default 60)
-// on the 1 ms absolute schedule, drains the telemetry ring from this thread every
+// Runs the paper's manoeuvre (ISMC, 0.3 m / 135 deg) for N seconds of wall time
+// (default 60) on the 1 ms absolute schedule, drains the telemetry ring from this thread every
 // 20 ms as a real consumer would, and prints the period p50/p99/max, the overruns
 // and the loop thread's CPU time as a percentage of one core. --priority P asks for
 // SCHED_FIFO priority P for the loop thread (needs CAP_SYS_NICE).
@@ -56,7 +56,6 @@ int main(int argc, char** argv) {
   }
   SimulatorBackend sim(SimulatorConfig{});
   LoopConfig config;  // kRealTime, 1 ms
-  config.max_steps = static_cast<std::uint64_t>(std::llround(options.seconds / config.period_s));
   config.realtime_priority = options.priority;
   ControlLoop loop(sim, config);
   loop.start();
@@ -67,11 +66,13 @@ int main(int argc, char** argv) {
   }
   std::uint64_t received = 0;
   TelemetrySample batch[256];
-  while (loop.status().worker_running) {
+  // Loop time follows the wall clock (overruns skip ahead), so it tells when N s are up.
+  while (loop.status().t_s < options.seconds - config.period_s) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     while (const std::size_t n = loop.telemetry().popMany(batch, 256)) received += n;
   }
-  loop.waitUntilFinished();
+  loop.shutdown();
+  while (const std::size_t n = loop.telemetry().popMany(batch, 256)) received += n;
   const double wall_s = (monotonicNowNs() - begin_ns) * 1e-9;
   const LoopStatus status = loop.status();
   const CraneState& x = sim.trueState();

@@ -157,5 +157,29 @@ TEST(SimulatorBackend, SwingImpulseRequestedFromAnotherThreadReachesThePayload) 
   EXPECT_GT(max_alpha, 0.5 / std::sqrt(9.81 / 0.5) * 0.5);  // roughly v / w of the impulse
 }
 
+TEST(SimulatorBackend, ALongStepIsIntegratedInMillisecondSubSteps) {
+  // After a 150 ms stall the loop writes once with dt = 0.15 s: that must equal 150
+  // steps of 1 ms with the same duty held, not one huge (unstable) RK4 step.
+  SimulatorConfig config = startingAt(Vec4(0.2, 0.5, 0.05, 0.0));
+  SimulatorBackend once(config), stepped(config);
+  for (SimulatorBackend* sim : {&once, &stepped}) {
+    ASSERT_TRUE(sim->configure().ok());
+    ASSERT_TRUE(sim->activate().ok());
+  }
+  const ActuatorCommand duty{Vec2(0.8, -0.6)};
+  ASSERT_TRUE(once.write(0.0, 0.150, duty).ok());
+  for (int k = 0; k < 150; ++k) ASSERT_TRUE(stepped.write(k * kDt, kDt, duty).ok());
+  EXPECT_LT((once.trueState().q - stepped.trueState().q).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((once.trueState().qd - stepped.trueState().qd).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_GT(once.trueState().q[kX], 0.21);  // it did drive
+  // What a single 150 ms RK4 step would have given instead: visibly wrong.
+  config.max_step_s = 1.0;
+  SimulatorBackend coarse(config);
+  ASSERT_TRUE(coarse.configure().ok());
+  ASSERT_TRUE(coarse.activate().ok());
+  ASSERT_TRUE(coarse.write(0.0, 0.150, duty).ok());
+  EXPECT_GT(std::abs(coarse.trueState().qd[kX] - stepped.trueState().qd[kX]), 0.01);
+}
+
 }  // namespace
 }  // namespace cranelab
