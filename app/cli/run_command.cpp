@@ -23,7 +23,9 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 std::atomic<bool> g_interrupted{false};
 
-extern "C" void onSignal(int) { g_interrupted.store(true); }
+extern "C" void onSignal(int) {
+  g_interrupted.store(true);
+}
 
 struct RunOptions {
   std::string backend = "sim";
@@ -32,6 +34,7 @@ struct RunOptions {
   std::string gains_path, record_path;
   double duration_s = 0.0;  ///< 0: until interrupted
   bool free_run = false;
+  int priority = 0;
   bool help = false;
 };
 
@@ -47,21 +50,25 @@ RunOptions parseRunOptions(const std::vector<std::string>& args) {
               } else if (v == "sim") {
                 o.backend = "sim";
               } else {
-                throw UsageError{f + " expects sim or serial:PATH (e.g. serial:/dev/ttyACM0), got '" + v + "'"};
+                throw UsageError{
+                    f + " expects sim or serial:PATH (e.g. serial:/dev/ttyACM0), got '" + v + "'"};
               }
             });
-  ap.option("--controller", "smc|ismc", "controller (default ismc)", [&](const std::string& f, const std::string& v) {
-    parseControllerType(parseChoice(f, v, {"smc", "ismc"}), &o.params.controller.type);
-    controller_given = true;
-  });
+  ap.option("--controller", "smc|ismc", "controller (default ismc)",
+            [&](const std::string& f, const std::string& v) {
+              parseControllerType(parseChoice(f, v, {"smc", "ismc"}), &o.params.controller.type);
+              controller_given = true;
+            });
   ap.option("--gains", "FILE.json", "gains file (default: the shipped set)",
             [&](const std::string&, const std::string& v) { o.gains_path = v; });
-  ap.option("--epsilon", "E", "boundary layer, >= 0 (default 2)", [&](const std::string& f, const std::string& v) {
-    o.params.controller.epsilon = parseNumber(f, v, 0, 1e6, "a number >= 0");
-  });
-  ap.option("--xd", "M", "trolley target in m, [0, 1] (default 0.3)", [&](const std::string& f, const std::string& v) {
-    o.params.setpoint[0] = parseNumber(f, v, 0, 1, "metres in [0, 1]");
-  });
+  ap.option("--epsilon", "E", "boundary layer, >= 0 (default 2)",
+            [&](const std::string& f, const std::string& v) {
+              o.params.controller.epsilon = parseNumber(f, v, 0, 1e6, "a number >= 0");
+            });
+  ap.option("--xd", "M", "trolley target in m, [0, 1] (default 0.3)",
+            [&](const std::string& f, const std::string& v) {
+              o.params.setpoint[0] = parseNumber(f, v, 0, 1, "metres in [0, 1]");
+            });
   ap.option("--thetad", "DEG", "jib target in degrees, [-180, 180] (default 135)",
             [&](const std::string& f, const std::string& v) {
               o.params.setpoint[1] = kDeg * parseNumber(f, v, -180, 180, "degrees in [-180, 180]");
@@ -70,16 +77,28 @@ RunOptions parseRunOptions(const std::vector<std::string>& args) {
             [&](const std::string& f, const std::string& v) {
               o.duration_s = parseNumber(f, v, 1e-3, 86400, "seconds in (0, 86400]");
             });
+  ap.option("--sensor-timeout-ms", "N",
+            "fault after N ms without a sensor frame, [1, 1000] (default 20)",
+            [&](const std::string& f, const std::string& v) {
+              o.params.limits.sensor_timeout_s =
+                  1e-3 * parseNumber(f, v, 1, 1000, "milliseconds in [1, 1000]");
+            });
+  ap.option("--priority", "N",
+            "SCHED_FIFO priority of the loop thread, [0, 99]; 0 = normal (default 0)",
+            [&](const std::string& f, const std::string& v) {
+              o.priority = static_cast<int>(parseNumber(f, v, 0, 99, "an integer in [0, 99]"));
+            });
   ap.option("--record", "FILE.csv", "record the run (CSV + .json side file)",
             [&](const std::string&, const std::string& v) { o.record_path = v; });
-  ap.flag("--free-run", "simulator only: as fast as possible instead of real time", [&] { o.free_run = true; });
+  ap.flag("--free-run", "simulator only: as fast as possible instead of real time",
+          [&] { o.free_run = true; });
   ap.flag("--help", "show this help", [&] { o.help = true; });
   ap.parse(args);
   if (o.help) {
     throw UsageError{ap.usage()};
   }
-  o.params.controller.gains =
-      o.gains_path.empty() ? defaultGains(o.params.controller.type) : config::loadGains(o.gains_path);
+  o.params.controller.gains = o.gains_path.empty() ? defaultGains(o.params.controller.type)
+                                                   : config::loadGains(o.gains_path);
   if (o.free_run && o.backend != "sim") throw UsageError{"--free-run needs --backend sim"};
   (void)controller_given;
   return o;
@@ -88,13 +107,18 @@ RunOptions parseRunOptions(const std::vector<std::string>& args) {
 void printStatistics(std::ostream& out, const LoopStatus& s, const LinkCounters& c) {
   char line[256];
   std::snprintf(line, sizeof line,
-                "loop: %llu steps, period p50 %.0f us, p99 %.0f us, max %.0f us, %llu overruns, cpu %.1f %%\n",
-                static_cast<unsigned long long>(s.steps), s.period.p50_us, s.period.p99_us, s.period.max_us,
-                static_cast<unsigned long long>(s.overruns), s.t_s > 0 ? 100.0 * s.thread_cpu_s / s.t_s : 0.0);
+                "loop: %llu steps, period p50 %.0f us, p99 %.0f us, max %.0f us, %llu overruns, "
+                "cpu %.1f %%\n",
+                static_cast<unsigned long long>(s.steps), s.period.p50_us, s.period.p99_us,
+                s.period.max_us, static_cast<unsigned long long>(s.overruns),
+                s.t_s > 0 ? 100.0 * s.thread_cpu_s / s.t_s : 0.0);
   out << line;
-  std::snprintf(line, sizeof line, "link: %llu frames received, %llu lost, %llu repeated, %llu corrupted, %llu sent\n",
-                static_cast<unsigned long long>(c.frames_received), static_cast<unsigned long long>(c.frames_lost),
-                static_cast<unsigned long long>(c.frames_repeated), static_cast<unsigned long long>(c.frames_corrupted),
+  std::snprintf(line, sizeof line,
+                "link: %llu frames received, %llu lost, %llu repeated, %llu corrupted, %llu sent\n",
+                static_cast<unsigned long long>(c.frames_received),
+                static_cast<unsigned long long>(c.frames_lost),
+                static_cast<unsigned long long>(c.frames_repeated),
+                static_cast<unsigned long long>(c.frames_corrupted),
                 static_cast<unsigned long long>(c.frames_sent));
   out << line;
 }
@@ -142,7 +166,8 @@ int runRealTime(const std::vector<std::string>& args, std::ostream& out, std::os
   config.version = CRANELAB_VERSION;
   config.auto_record = !o.record_path.empty();
   config.loop.timing = o.free_run ? LoopTiming::kFreeRun : LoopTiming::kRealTime;
-  if (o.free_run) config.loop.realtime_priority = 0;  // a busy FIFO thread would starve the machine
+  // A free-running FIFO thread would starve the machine: normal scheduling there.
+  config.loop.realtime_priority = o.free_run ? 0 : o.priority;
   app::RuntimeSession session(config);
   if (!o.record_path.empty()) session.recordNextRunTo(o.record_path);
   session.setParameters(o.params);
@@ -150,8 +175,8 @@ int runRealTime(const std::vector<std::string>& args, std::ostream& out, std::os
   const bool ok = o.backend == "sim" ? session.connectSimulator({}, &error)
                                      : session.connectSerial(o.serial_path, &error);
   if (!ok) {
-    err << "cranelab run: cannot connect to " << (o.backend == "sim" ? "the simulator" : o.serial_path) << ": "
-        << error << "\n";
+    err << "cranelab run: cannot connect to "
+        << (o.backend == "sim" ? "the simulator" : o.serial_path) << ": " << error << "\n";
     return 4;
   }
   // Let the link settle with the drives off: idle steps send zero commands, which feed
@@ -175,14 +200,16 @@ int runRealTime(const std::vector<std::string>& args, std::ostream& out, std::os
   std::signal(SIGTERM, SIG_DFL);
 
   char pos[160];
-  std::snprintf(pos, sizeof pos, "final: x %.4f m (target %.4f), theta %.3f deg (target %.3f)\n", last.q[kX],
-                o.params.setpoint[0], last.q[kTheta] / kDeg, o.params.setpoint[1] / kDeg);
+  std::snprintf(pos, sizeof pos, "final: x %.4f m (target %.4f), theta %.3f deg (target %.3f)\n",
+                last.q[kX], o.params.setpoint[0], last.q[kTheta] / kDeg,
+                o.params.setpoint[1] / kDeg);
   out << pos;
   printStatistics(out, status, counters);
   if (!o.record_path.empty()) out << "recorded: " << o.record_path << "\n";
   if (end_state == LoopState::kFault || end_state == LoopState::kEstopped) {
     err << "cranelab run: fault: " << faultMessage(status.fault)
-        << (status.fault_detail[0] ? std::string(": ") + status.fault_detail : std::string()) << "\n";
+        << (status.fault_detail[0] ? std::string(": ") + status.fault_detail : std::string())
+        << "\n";
     return 4;
   }
   return 0;

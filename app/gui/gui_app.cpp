@@ -56,14 +56,18 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   cli::ArgumentParser ap("gui");
   ap.option("--screenshot", "FILE.png", "save a screenshot of the window before quitting",
             [&](const std::string&, const std::string& v) { o.screenshot = v; });
-  ap.option("--quit-after", "S", "quit after S seconds (0 = never)", [&](const std::string& f, const std::string& v) {
-    o.quit_after_s = cli::parseNumber(f, v, 0, 86400, "seconds in [0, 86400]");
-  });
-  ap.option("--move-after", "S", "press Move after S seconds", [&](const std::string& f, const std::string& v) {
-    o.move_after_s = cli::parseNumber(f, v, 0, 86400, "seconds in [0, 86400]");
-  });
-  ap.flag("--no-3d", "no 3D view (remote desktops without OpenGL; benchmarks)", [&] { o.no_3d = true; });
-  ap.flag("--no-settings", "neither restore nor save the window's settings", [&] { o.no_settings = true; });
+  ap.option("--quit-after", "S", "quit after S seconds (0 = never)",
+            [&](const std::string& f, const std::string& v) {
+              o.quit_after_s = cli::parseNumber(f, v, 0, 86400, "seconds in [0, 86400]");
+            });
+  ap.option("--move-after", "S", "press Move after S seconds",
+            [&](const std::string& f, const std::string& v) {
+              o.move_after_s = cli::parseNumber(f, v, 0, 86400, "seconds in [0, 86400]");
+            });
+  ap.flag("--no-3d", "no 3D view (remote desktops without OpenGL; benchmarks)",
+          [&] { o.no_3d = true; });
+  ap.flag("--no-settings", "neither restore nor save the window's settings",
+          [&] { o.no_settings = true; });
   ap.parse(args);
   return o;
 }
@@ -101,10 +105,11 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
     QTimer::singleShot(static_cast<int>(o.quit_after_s * 1000), &window, [&] {
       if (!o.screenshot.empty()) {
         const QImage shot = window.grab().toImage();
-        if (!shot.save(QString::fromStdString(o.screenshot))) std::cerr << "cannot write " << o.screenshot << "\n";
+        if (!shot.save(QString::fromStdString(o.screenshot)))
+          std::cerr << "cannot write " << o.screenshot << "\n";
       }
-      std::cout << "plots " << window.plotFps() << " fps, gui thread " << 100 * window.guiCpuFraction()
-                << " % of a core\n";
+      std::cout << "plots " << window.plotFps() << " fps, gui thread "
+                << 100 * window.guiCpuFraction() << " % of a core\n";
       window.close();
     });
   }

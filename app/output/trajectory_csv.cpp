@@ -11,18 +11,28 @@ namespace cranelab::output {
 namespace {
 /// A stable, comma-free name for the fault column.
 const char* faultColumn(FaultCode code) {
-  static const char* const kNames[] = {
-      "none", "emergency_stop", "sensor_timeout", "backend_read_error", "backend_write_error",
-      "backend_activate_error", "backend_deactivate_error", "device_fault", "device_watchdog",
-      "limit_switch", "swing_limit", "non_finite_measurement", "non_finite_command",
-      "control_law_error"};
+  static const char* const kNames[] = {"none",
+                                       "emergency_stop",
+                                       "sensor_timeout",
+                                       "backend_read_error",
+                                       "backend_write_error",
+                                       "backend_activate_error",
+                                       "backend_deactivate_error",
+                                       "device_fault",
+                                       "device_watchdog",
+                                       "limit_switch",
+                                       "swing_limit",
+                                       "non_finite_measurement",
+                                       "non_finite_command",
+                                       "control_law_error"};
   const auto i = static_cast<std::size_t>(code);
   return i < std::size(kNames) ? kNames[i] : "other";
 }
 }  // namespace
 
 std::string TrajectoryCsv::header(Columns columns) {
-  std::string h = "t,x,theta,alpha,beta,x_dot,theta_dot,alpha_dot,beta_dot,F_x,F_theta,U_x,U_theta,s_1,s_2";
+  std::string h =
+      "t,x,theta,alpha,beta,x_dot,theta_dot,alpha_dot,beta_dot,F_x,F_theta,U_x,U_theta,s_1,s_2";
   if (columns == Columns::kRealTime) h += ",loop_period_us,fault";
   return h;
 }
@@ -33,12 +43,16 @@ TrajectoryCsv::TrajectoryCsv(const std::string& path, Columns columns)
   failed_ = std::fprintf(file_, "%s\n", header(columns).c_str()) < 0;
 }
 
-TrajectoryCsv::~TrajectoryCsv() { close(); }
+TrajectoryCsv::~TrajectoryCsv() {
+  close();
+}
 
-void TrajectoryCsv::writeCommon(double t, const CraneState& x, const Vec2& f, const Vec2& u, const Vec2& s) {
-  const int n = std::fprintf(file_, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g",
-                             t, x.q[0], x.q[1], x.q[2], x.q[3], x.qd[0], x.qd[1], x.qd[2], x.qd[3], f[0],
-                             f[1], u[0], u[1], s[0], s[1]);
+void TrajectoryCsv::writeCommon(double t, const CraneState& x, const Vec2& f, const Vec2& u,
+                                const Vec2& s) {
+  const int n = std::fprintf(
+      file_, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", t,
+      x.q[0], x.q[1], x.q[2], x.q[3], x.qd[0], x.qd[1], x.qd[2], x.qd[3], f[0], f[1], u[0], u[1],
+      s[0], s[1]);
   failed_ |= n < 0;
 }
 

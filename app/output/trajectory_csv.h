@@ -32,7 +32,8 @@ class TrajectoryCsv {
   static std::string header(Columns columns);
 
  private:
-  void writeCommon(double t, const CraneState& x, const Vec2& force, const Vec2& duty, const Vec2& s);
+  void writeCommon(double t, const CraneState& x, const Vec2& force, const Vec2& duty,
+                   const Vec2& s);
   std::FILE* file_ = nullptr;
   bool failed_ = false;
 };

@@ -19,11 +19,14 @@ std::string sidePath(const std::string& csv) {
 }
 }  // namespace
 
-RunRecorder::~RunRecorder() { finish(); }
+RunRecorder::~RunRecorder() {
+  finish();
+}
 
 void RunRecorder::begin(const std::string& csv_path, const QJsonObject& metadata) {
   finish();
-  auto csv = std::make_unique<output::TrajectoryCsv>(csv_path, output::TrajectoryCsv::Columns::kRealTime);
+  auto csv =
+      std::make_unique<output::TrajectoryCsv>(csv_path, output::TrajectoryCsv::Columns::kRealTime);
   csv_path_ = csv_path;
   metadata_ = metadata;
   metadata_["csv"] = QString::fromStdString(csv_path);
@@ -124,7 +127,8 @@ bool RunRecorder::failed() const {
 std::string defaultRecordingFolder() {
   const QByteArray env = qgetenv("CRANELAB_RECORDINGS_DIR");
   if (!env.isEmpty()) return env.toStdString();
-  return (QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation) + "/CraneLab/recordings")
+  return (QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation) +
+          "/CraneLab/recordings")
       .toStdString();
 }
 
@@ -135,7 +139,8 @@ std::string newRecordingPath(const std::string& folder, const std::string& backe
   tag.replace(QRegularExpression("[^A-Za-z0-9_.-]+"), "_");
   const QString stamp = QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss");
   QString name = QString("run-%1-%2.csv").arg(stamp, tag);
-  for (int n = 2; dir.exists(name); ++n) name = QString("run-%1-%2-%3.csv").arg(stamp).arg(n).arg(tag);
+  for (int n = 2; dir.exists(name); ++n)
+    name = QString("run-%1-%2-%3.csv").arg(stamp).arg(n).arg(tag);
   return dir.filePath(name).toStdString();
 }
 

@@ -17,28 +17,37 @@ constexpr double kNoiseX_m = 2e-5, kNoiseTheta_rad = 2e-4, kNoiseSwing_rad = 6e-
 /// A recording ends this many samples (1 ms each) after the run ended.
 constexpr long kRecordingTailSamples = 1000;
 
-SimulatorConfig simulatorConfig(const SessionConfig& c, const ui::SimulatorOptions& o, const CraneState& initial) {
+SimulatorConfig simulatorConfig(const SessionConfig& c, const ui::SimulatorOptions& o,
+                                const CraneState& initial) {
   SimulatorConfig s;
   s.params = c.params;
   s.friction = o.friction;
   s.payload_mass_scale = o.payload_mass_scale;
   s.initial = initial;
-  if (o.sensor_noise) s.sensors.noise_stddev = Vec4(kNoiseX_m, kNoiseTheta_rad, kNoiseSwing_rad, kNoiseSwing_rad);
+  if (o.sensor_noise)
+    s.sensors.noise_stddev = Vec4(kNoiseX_m, kNoiseTheta_rad, kNoiseSwing_rad, kNoiseSwing_rad);
   return s;
 }
 
 QJsonObject simulatorOptionsJson(const ui::SimulatorOptions& o) {
-  return {{"friction", o.friction}, {"payload_mass_scale", o.payload_mass_scale}, {"sensor_noise", o.sensor_noise}};
+  return {{"friction", o.friction},
+          {"payload_mass_scale", o.payload_mass_scale},
+          {"sensor_noise", o.sensor_noise}};
 }
 }  // namespace
 
 RuntimeSession::RuntimeSession(SessionConfig config)
     : config_(std::move(config)),
-      folder_(config_.recording_folder.empty() ? recording::defaultRecordingFolder() : config_.recording_folder) {}
+      folder_(config_.recording_folder.empty() ? recording::defaultRecordingFolder()
+                                               : config_.recording_folder) {}
 
-RuntimeSession::~RuntimeSession() { disconnect(); }
+RuntimeSession::~RuntimeSession() {
+  disconnect();
+}
 
-std::string RuntimeSession::backendName() const { return backend_ ? backend_->name() : std::string(); }
+std::string RuntimeSession::backendName() const {
+  return backend_ ? backend_->name() : std::string();
+}
 
 bool RuntimeSession::launch(std::unique_ptr<HardwareInterface> backend, std::string* error) {
   backend_ = std::move(backend);
@@ -57,7 +66,8 @@ bool RuntimeSession::launch(std::unique_ptr<HardwareInterface> backend, std::str
 bool RuntimeSession::connectSimulator(const ui::SimulatorOptions& options, std::string* error) {
   disconnect();
   simulator_options_ = options;
-  auto sim = std::make_unique<SimulatorBackend>(simulatorConfig(config_, options, config_.simulator_initial));
+  auto sim = std::make_unique<SimulatorBackend>(
+      simulatorConfig(config_, options, config_.simulator_initial));
   simulator_ = sim.get();
   return launch(std::move(sim), error);
 }
@@ -118,18 +128,25 @@ void RuntimeSession::setParameters(const RuntimeParameters& p) {
   recorder_.note(loop_->status().t_s, "parameters", output::runtimeParametersToJson(p));
 }
 
-RuntimeParameters RuntimeSession::parameters() const { return parameters_; }
+RuntimeParameters RuntimeSession::parameters() const {
+  return parameters_;
+}
 
-LoopStatus RuntimeSession::status() const { return loop_ ? loop_->status() : LoopStatus{}; }
+LoopStatus RuntimeSession::status() const {
+  return loop_ ? loop_->status() : LoopStatus{};
+}
 
-LinkCounters RuntimeSession::counters() const { return backend_ ? backend_->counters() : LinkCounters{}; }
+LinkCounters RuntimeSession::counters() const {
+  return backend_ ? backend_->counters() : LinkCounters{};
+}
 
 std::size_t RuntimeSession::drainTelemetry(std::vector<TelemetrySample>* out) {
   if (!loop_) return 0;
   const std::size_t first = out->size();
   TelemetrySample s;
   while (loop_->telemetry().pop(&s)) out->push_back(s);
-  const std::vector<TelemetrySample> fresh(out->begin() + static_cast<std::ptrdiff_t>(first), out->end());
+  const std::vector<TelemetrySample> fresh(out->begin() + static_cast<std::ptrdiff_t>(first),
+                                           out->end());
   recorder_.append(fresh);
   trackRunEnd(fresh);
   return fresh.size();
@@ -139,22 +156,27 @@ void RuntimeSession::trackRunEnd(const std::vector<TelemetrySample>& fresh) {
   if (!recorder_.active()) return;
   for (const TelemetrySample& s : fresh) {
     const bool driving = s.state == LoopState::kRunning || s.state == LoopState::kStopping;
-    if (driving) idle_samples_since_run_ = 0;
-    else if (idle_samples_since_run_ >= 0) ++idle_samples_since_run_;
+    if (driving)
+      idle_samples_since_run_ = 0;
+    else if (idle_samples_since_run_ >= 0)
+      ++idle_samples_since_run_;
   }
   if (idle_samples_since_run_ >= kRecordingTailSamples) finishRecording("run ended");
 }
 
 void RuntimeSession::beginRecording() {
-  const std::string path = next_recording_.empty() ? recording::newRecordingPath(folder_, backendName()) : next_recording_;
+  const std::string path = next_recording_.empty()
+                               ? recording::newRecordingPath(folder_, backendName())
+                               : next_recording_;
   next_recording_.clear();
-  QJsonObject meta{{"software", "CraneLab"},
-                   {"version", QString::fromStdString(config_.version)},
-                   {"backend", QString::fromStdString(backendName())},
-                   {"parameters", output::runtimeParametersToJson(parameters_)},
-                   {"crane", config::parametersToJson(config_.params)},
-                   {"loop_period_s", config_.loop.period_s},
-                   {"nominal_model", QString::fromUtf8(modelKindName(config_.loop.nominal_model).data())}};
+  QJsonObject meta{
+      {"software", "CraneLab"},
+      {"version", QString::fromStdString(config_.version)},
+      {"backend", QString::fromStdString(backendName())},
+      {"parameters", output::runtimeParametersToJson(parameters_)},
+      {"crane", config::parametersToJson(config_.params)},
+      {"loop_period_s", config_.loop.period_s},
+      {"nominal_model", QString::fromUtf8(modelKindName(config_.loop.nominal_model).data())}};
   if (simulator_) meta["simulator"] = simulatorOptionsJson(simulator_options_);
   try {
     recorder_.begin(path, meta);
@@ -176,7 +198,9 @@ void RuntimeSession::finishRecording(const char* why) {
   idle_samples_since_run_ = -1;
 }
 
-std::string RuntimeSession::currentRecording() const { return recorder_.active() ? last_recording_ : std::string(); }
+std::string RuntimeSession::currentRecording() const {
+  return recorder_.active() ? last_recording_ : std::string();
+}
 
 void RuntimeSession::pushPayload(Coord axis, double delta_rad_per_s) {
   if (simulator_) simulator_->requestSwingImpulse(axis, delta_rad_per_s);

@@ -17,12 +17,12 @@ class SimulatorBackend;
 
 namespace cranelab::app {
 
-/// The loop runs at SCHED_FIFO priority when the system grants it (root or CAP_SYS_NICE):
-/// on a 2-core machine the GUI's software GL would otherwise delay its wake-ups by ms.
+/// Normal scheduling by default. SCHED_FIFO (LoopConfig::realtime_priority, `cranelab run
+/// --priority`) was measured on this 2-core VM: it did not remove the overruns, which come
+/// from the VM being descheduled, and over the emulator's pty it made sensor gaps after
+/// such stalls more frequent (3 of 3 runs faulted against 1 of 3).
 inline LoopConfig defaultSessionLoop() {
-  LoopConfig c;
-  c.realtime_priority = 80;
-  return c;
+  return LoopConfig{};
 }
 
 struct SessionConfig {

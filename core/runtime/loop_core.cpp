@@ -36,7 +36,7 @@ LoopCore::LoopCore(HardwareInterface& hw, const LoopConfig& config,
       actuators_(config.nominal_params),
       setpoint_(initial.setpoint),
       estimator_(config.estimator),
-      supervisor_(initial.limits) {
+      supervisor_(initial.limits, config.period_s) {
   controller_.emplace(*nominal_, initial.controller);
 }
 
@@ -59,7 +59,7 @@ std::uint32_t LoopCore::step(double t_s, double dt_s, ParameterExchange& paramet
   const std::uint32_t late =
       commands.fetch_and(~std::uint32_t{kCommandEmergencyStop}, std::memory_order_acq_rel);
   if (late & kCommandEmergencyStop) raise(FaultCode::kEmergencyStop);
-  const SafetyVerdict verdict = supervisor_.check(t_s, frame_, measured_q_, demand);
+  const SafetyVerdict verdict = supervisor_.check(t_s, frame_, measured_q_, demand, drives_active_);
   writeDuty(t_s, dt_s, verdict.duty);
   finishStep(t_s, verdict);
   return bits | (late & kCommandEmergencyStop);

@@ -26,7 +26,8 @@ double limitAxis(double position, double lo, double hi, double u, std::uint8_t b
 
 void SafetySupervisor::reset(double t_s) {
   latched_ = FaultCode::kNone;
-  last_fresh_t_s_ = t_s;
+  last_check_t_s_ = t_s;
+  silence_s_ = 0.0;
 }
 
 void SafetySupervisor::latch(FaultCode code) {
@@ -34,11 +35,11 @@ void SafetySupervisor::latch(FaultCode code) {
 }
 
 FaultCode SafetySupervisor::findFault(double t_s, const SensorFrame& frame, const Vec4& q,
-                                      const Vec2& duty) const {
-  if (t_s - last_fresh_t_s_ >= limits_.sensor_timeout_s - kTimeMargin_s)
-    return FaultCode::kSensorTimeout;
+                                      const Vec2& duty, bool drives_active) const {
+  (void)t_s;
+  if (silence_s_ >= limits_.sensor_timeout_s - kTimeMargin_s) return FaultCode::kSensorTimeout;
   if (frame.flags & kDeviceFault) return FaultCode::kDeviceFault;
-  if (frame.flags & kDeviceWatchdog) return FaultCode::kDeviceWatchdog;
+  if (drives_active && (frame.flags & kDeviceWatchdog)) return FaultCode::kDeviceWatchdog;
   if (frame.flags & kLimitSwitches) return FaultCode::kLimitSwitch;
   if (!q.allFinite()) return FaultCode::kNonFiniteMeasurement;
   const double swing = std::max(std::abs(q[kAlpha]), std::abs(q[kBeta]));
@@ -57,9 +58,10 @@ Vec2 SafetySupervisor::applyTravelLimits(const Vec4& q, const Vec2& duty,
 }
 
 SafetyVerdict SafetySupervisor::check(double t_s, const SensorFrame& frame, const Vec4& q,
-                                      const Vec2& duty) {
-  if (frame.fresh) last_fresh_t_s_ = t_s;
-  if (latched_ == FaultCode::kNone) latch(findFault(t_s, frame, q, duty));
+                                      const Vec2& duty, bool drives_active) {
+  silence_s_ = frame.fresh ? 0.0 : silence_s_ + std::min(t_s - last_check_t_s_, period_s_);
+  last_check_t_s_ = t_s;
+  if (latched_ == FaultCode::kNone) latch(findFault(t_s, frame, q, duty, drives_active));
   SafetyVerdict verdict;
   verdict.fault = latched_;
   if (latched_ == FaultCode::kNone) verdict.duty = applyTravelLimits(q, duty, &verdict.inhibited);

@@ -53,7 +53,12 @@ struct SafetyVerdict {
 
 class SafetySupervisor {
  public:
-  explicit SafetySupervisor(const SafetyLimits& limits = {}) : limits_(limits) {}
+  /// `period_s`: the loop's nominal period. Sensor silence is counted in executed steps of
+  /// at most one period each, so a stall of the host itself (which also stalls the thread
+  /// that reads the device) is not taken for silence of the device; the stall shows as
+  /// overruns instead. On an unstalled host the two counts are the same.
+  explicit SafetySupervisor(const SafetyLimits& limits = {}, double period_s = 0.001)
+      : limits_(limits), period_s_(period_s) {}
 
   void setLimits(const SafetyLimits& limits) { limits_ = limits; }
   const SafetyLimits& limits() const { return limits_; }
@@ -66,15 +71,22 @@ class SafetySupervisor {
 
   /// One step at loop time t_s: the frame just read, the latest positions q and the
   /// duty the controller asks for.
-  SafetyVerdict check(double t_s, const SensorFrame& frame, const Vec4& q, const Vec2& duty);
+  /// `drives_active`: a device watchdog that has zeroed the PWM is a fault only while the
+  /// drives are meant to be on; with them off it is the expected state (a device starts
+  /// tripped until the host's first command).
+  SafetyVerdict check(double t_s, const SensorFrame& frame, const Vec4& q, const Vec2& duty,
+                      bool drives_active = true);
 
  private:
-  FaultCode findFault(double t_s, const SensorFrame& frame, const Vec4& q, const Vec2& duty) const;
+  FaultCode findFault(double t_s, const SensorFrame& frame, const Vec4& q, const Vec2& duty,
+                      bool drives_active) const;
   Vec2 applyTravelLimits(const Vec4& q, const Vec2& duty, std::uint8_t* inhibited) const;
 
   SafetyLimits limits_;
   FaultCode latched_ = FaultCode::kNone;
-  double last_fresh_t_s_ = 0.0;
+  double period_s_;
+  double last_check_t_s_ = 0.0;
+  double silence_s_ = 0.0;  ///< executed time since the last fresh frame
 };
 
 }  // namespace cranelab

@@ -1,5 +1,7 @@
 #include "emulated_device.h"
 
+#include <algorithm>
+
 #include <type_traits>
 
 #include "protocol/encoder_scale.h"
@@ -64,11 +66,12 @@ void EmulatedDevice::onCommand(const protocol::CommandFrame& command, std::uint6
   ++counters_.commands_applied;
   input_.duty = {protocol::dutyFromWire(command.duty[0]), protocol::dutyFromWire(command.duty[1])};
   last_command_us_ = now_us;
+  since_command_us_ = 0;
   tripped_ = false;
 }
 
 void EmulatedDevice::runWatchdog(std::uint64_t now_us, std::vector<protocol::Frame>* replies) {
-  if (tripped_ || now_us - last_command_us_ < config_.watchdog_us) return;
+  if (tripped_ || since_command_us_ < config_.watchdog_us) return;
   tripped_ = true;
   input_ = HeldInput{};
   ++counters_.watchdog_trips;
@@ -77,6 +80,10 @@ void EmulatedDevice::runWatchdog(std::uint64_t now_us, std::vector<protocol::Fra
 
 std::optional<protocol::SensorDataFrame> EmulatedDevice::tick(
     std::uint64_t now_us, double dt_s, std::vector<protocol::Frame>* replies) {
+  // The watchdog counts executed ticks of at most 1 ms: a firmware's timer does not
+  // stall, but this emulator's process may (a descheduled VM), and then the host was
+  // stalled too; counting wall time would trip the watchdog for a silence nobody caused.
+  since_command_us_ += std::min<std::uint64_t>(static_cast<std::uint64_t>(dt_s * 1e6 + 0.5), 1000);
   runWatchdog(now_us, replies);
   // Latch the encoders at the start of the tick, then let the crane move.
   protocol::SensorDataFrame frame;

@@ -76,6 +76,7 @@ class EmulatedDevice {
   bool linked_ = false;
   bool tripped_ = true;  // PWM zero until the first command
   std::uint64_t last_command_us_ = 0;
+  std::uint64_t since_command_us_ = 0;  ///< executed device time since the last command
   std::uint32_t sensor_sequence_ = 0;
   protocol::LinkStatistics commands_;
   std::array<std::optional<std::uint64_t>, 8> last_fault_us_{};

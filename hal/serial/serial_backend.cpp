@@ -1,6 +1,7 @@
 #include "serial_backend.h"
 
 #include <QThread>
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -99,7 +100,7 @@ void SerialBackend::stopPortThread() {
   shared_->state.store(LinkState::kIdle, std::memory_order_release);
 }
 
-HwResult SerialBackend::read(double t, double, SensorFrame* out) {
+HwResult SerialBackend::read(double, double dt, SensorFrame* out) {
   if (!configured_) return HwResult::error("read() before configure() on " + name_);
   if (linkState() != LinkState::kConnected) {
     link_up_ = false;
@@ -108,14 +109,19 @@ HwResult SerialBackend::read(double t, double, SensorFrame* out) {
   const bool fresh = shared_->sensor.take();
   *out = shared_->sensor.front();
   out->fresh = fresh;
+  if (dt > 0.0) period_s_ = std::min(period_s_, dt);
   if (fresh || !link_up_) {
     // After configure() or a reconnect, the silence is counted from this read().
-    last_fresh_t_ = t;
+    silence_s_ = 0.0;
     link_up_ = true;
     return HwResult::okay();
   }
-  const double silence = t - last_fresh_t_;
-  if (config_.stale_timeout_s > 0 && silence > config_.stale_timeout_s) return staleError(silence);
+  // Silence is counted in reads of at most one period each: when the whole host stalls
+  // (the port thread too), the frames wait in the OS and are not lost.
+  silence_s_ += std::min(dt, period_s_);
+  // The margin keeps 100 sums of 1 ms from reading as "more than 100 ms" by rounding.
+  if (config_.stale_timeout_s > 0 && silence_s_ > config_.stale_timeout_s + 1e-9)
+    return staleError(silence_s_);
   return HwResult::okay();
 }
 

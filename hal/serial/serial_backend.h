@@ -72,7 +72,8 @@ class SerialBackend final : public HardwareInterface {
   bool active_ = false;
   std::uint32_t command_sequence_ = 0;  ///< loop thread
   bool link_up_ = false;                ///< loop thread: connected at the last read()
-  double last_fresh_t_ = 0.0;           ///< loop time of the last fresh frame
+  double silence_s_ = 0.0;              ///< executed loop time since the last fresh frame
+  double period_s_ = 1.0;               ///< the loop's period: the smallest dt seen
 };
 
 }  // namespace cranelab

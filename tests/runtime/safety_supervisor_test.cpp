@@ -97,5 +97,18 @@ TEST(SafetySupervisor, KeepsTheFirstReasonAndRejectsNonFiniteValues) {
             FaultCode::kNonFiniteMeasurement);
 }
 
+// A device starts with its watchdog tripped until the first command: with the drives
+// off that is the expected state, with them on it is a fault.
+TEST(SafetySupervisor, DeviceWatchdogFaultsOnlyWhileTheDrivesAreOn) {
+  SafetySupervisor safety;
+  safety.reset(0.0);
+  EXPECT_TRUE(safety.check(0.001, freshFrame(kDeviceWatchdog), kInside, Vec2::Zero(), false).ok());
+  EXPECT_EQ(safety.latched(), FaultCode::kNone);
+  const SafetyVerdict v =
+      safety.check(0.002, freshFrame(kDeviceWatchdog), kInside, Vec2(0.5, 0.5), true);
+  EXPECT_EQ(v.fault, FaultCode::kDeviceWatchdog);
+  EXPECT_EQ(v.duty, Vec2::Zero());
+}
+
 }  // namespace
 }  // namespace cranelab

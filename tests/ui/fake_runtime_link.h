@@ -8,7 +8,9 @@ namespace cranelab::ui::test {
 
 class FakeRuntimeLink final : public RuntimeLink {
  public:
-  bool connectSimulator(const SimulatorOptions&, std::string*) override { return connected_ = true; }
+  bool connectSimulator(const SimulatorOptions&, std::string*) override {
+    return connected_ = true;
+  }
   bool connectSerial(const std::string&, std::string*) override { return connected_ = true; }
   void disconnect() override {
     connected_ = false;

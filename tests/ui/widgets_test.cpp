@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include <gtest/gtest.h>
 #include <QApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -12,7 +13,6 @@
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QTest>
-#include <gtest/gtest.h>
 
 #include "config/gains_json.h"
 #include "config/json_file.h"
@@ -94,7 +94,8 @@ TEST(TuningPanel, PresetRoundTripsThroughAFile) {
   const SlidingGains saved = panel.parameters().controller.gains;
   panel.savePreset(path);
   panel.resetToKnownGood();
-  EXPECT_DOUBLE_EQ(panel.parameters().controller.gains.K[0], defaultGains(ControllerType::kIsmc).K[0]);
+  EXPECT_DOUBLE_EQ(panel.parameters().controller.gains.K[0],
+                   defaultGains(ControllerType::kIsmc).K[0]);
   panel.loadPreset(path);
   const SlidingGains loaded = panel.parameters().controller.gains;
   EXPECT_EQ(loaded.lambda3, saved.lambda3);
@@ -123,7 +124,8 @@ TEST(StabilityIndicator, FlagsTheFailingGainSet) {
   const int row_value[4][2] = {{0, 1}, {1, 1}, {2, 0}, {3, 0}};
   const double values[4] = {1.0, 1.0, 0.6, 0.0};
   for (int k = 0; k < 4; ++k)
-    for (int axis = 0; axis < 2; ++axis) panel.knob(row_value[k][0], axis)->spinBox()->setValue(values[k]);
+    for (int axis = 0; axis < 2; ++axis)
+      panel.knob(row_value[k][0], axis)->spinBox()->setValue(values[k]);
   StabilityIndicator* ind = panel.stabilityIndicator();
   EXPECT_TRUE(ind->warning());
   EXPECT_TRUE(ind->report().conditions_pass);
@@ -165,7 +167,7 @@ TEST(MainWindow, EmergencyStopAndCloseLeaveThePwmAtZero) {
   session.drainTelemetry(&seen);
   ASSERT_FALSE(seen.empty());
   EXPECT_EQ(seen.back().duty, Vec2::Zero());
-  EXPECT_TRUE(window.faultBanner()->isVisibleTo(&window));
+  QTRY_VERIFY_WITH_TIMEOUT(window.faultBanner()->isVisibleTo(&window), 3000);  // status tick: 5 Hz
   window.close();
   EXPECT_FALSE(session.connected());
   // The recording of the run ends with the PWM at zero.

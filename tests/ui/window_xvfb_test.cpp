@@ -4,11 +4,11 @@
 #include <cmath>
 #include <set>
 
+#include <gtest/gtest.h>
 #include <QApplication>
 #include <QPainter>
 #include <QTemporaryDir>
 #include <QTest>
-#include <gtest/gtest.h>
 
 #include "config/gains_json.h"
 #include "main_window.h"
@@ -39,7 +39,8 @@ PixelStats pixelStats(const QImage& image) {
       sum2 += l * l;
     }
   }
-  return {static_cast<int>(colours.size()), std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n)))};
+  return {static_cast<int>(colours.size()),
+          std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n)))};
 }
 
 /// The window as the operator sees it: widgets plus the GL view's own frame buffer.
