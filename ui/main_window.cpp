@@ -74,6 +74,7 @@ MainWindow::MainWindow(RuntimeLink& link, PresetIo presets, const MainWindowOpti
   status_timer_->start(200);
   fps_clock_.start();
   cpu_mark_s_ = threadCpuSeconds();
+  resetAverages();
   onStatusTick();
 }
 
@@ -125,7 +126,8 @@ void MainWindow::buildDocks() {
   scroll->setWidget(tuning_);
   scroll->setWidgetResizable(true);
   scroll->setMinimumWidth(470);
-  addDockWidget(Qt::RightDockWidgetArea, dock(tr("Controller and gains"), "tuningDock", scroll, this));
+  addDockWidget(Qt::RightDockWidgetArea,
+                dock(tr("Controller and gains"), "tuningDock", scroll, this));
 
   auto* left = new QWidget;
   auto* column = new QVBoxLayout(left);
@@ -146,7 +148,8 @@ void MainWindow::buildDocks() {
 
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
-  file->addAction(tr("Export plots as PNG…"), QKeySequence(Qt::CTRL | Qt::Key_E), this, [this] { exportPlots(); });
+  file->addAction(tr("Export plots as PNG…"), QKeySequence(Qt::CTRL | Qt::Key_E), this,
+                  [this] { exportPlots(); });
   file->addAction(tr("Open recordings folder"), this, [this] {
     QDesktopServices::openUrl(QUrl::fromLocalFile(QString::fromStdString(link_.recordingFolder())));
   });
@@ -158,7 +161,8 @@ void MainWindow::buildMenus() {
   });
   view->addAction(tr("Pause plots"), QKeySequence(Qt::CTRL | Qt::Key_P), this,
                   [this] { plots_->setPaused(!plots_->paused()); });
-  view->addAction(tr("Auto-range plots"), QKeySequence(Qt::CTRL | Qt::Key_A), plots_, &LivePlotPanel::autoRange);
+  view->addAction(tr("Auto-range plots"), QKeySequence(Qt::CTRL | Qt::Key_A), plots_,
+                  &LivePlotPanel::autoRange);
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("About CraneLab"), this, &MainWindow::showAbout);
 }
@@ -173,7 +177,8 @@ void MainWindow::installShortcuts() {
 }
 
 void MainWindow::wireSignals() {
-  connect(tuning_, &TuningPanel::parametersChanged, this, [this](const RuntimeParameters& p) { link_.setParameters(p); });
+  connect(tuning_, &TuningPanel::parametersChanged, this,
+          [this](const RuntimeParameters& p) { link_.setParameters(p); });
   connect(tuning_, &TuningPanel::moveRequested, this, [this](const RuntimeParameters& p) {
     link_.setParameters(p);
     move_.beginMove(p.setpoint);
@@ -181,9 +186,8 @@ void MainWindow::wireSignals() {
     if (view3d_) view3d_->setTarget(p.setpoint[0], p.setpoint[1]);
     if (link_.status().state == LoopState::kIdle) startRun();
   });
-  connect(tuning_, &TuningPanel::presetError, this, [this](const QString& m) {
-    QMessageBox::warning(this, tr("Preset"), m);
-  });
+  connect(tuning_, &TuningPanel::presetError, this,
+          [this](const QString& m) { QMessageBox::warning(this, tr("Preset"), m); });
   connect(run_, &RunControls::startRequested, this, &MainWindow::startRun);
   connect(run_, &RunControls::stopRequested, this, [this] { link_.stop(); });
   connect(run_, &RunControls::resetRequested, this, [this] {
@@ -192,7 +196,8 @@ void MainWindow::wireSignals() {
     shown_fault_ = FaultCode::kNone;
   });
   connect(run_, &RunControls::emergencyStopRequested, this, &MainWindow::emergencyStop);
-  connect(connection_, &ConnectionPanel::connectSimulatorRequested, this, &MainWindow::connectSimulator);
+  connect(connection_, &ConnectionPanel::connectSimulatorRequested, this,
+          &MainWindow::connectSimulator);
   connect(connection_, &ConnectionPanel::connectSerialRequested, this, &MainWindow::connectSerial);
   connect(connection_, &ConnectionPanel::disconnectRequested, this, [this] { link_.disconnect(); });
   connect(simulator_, &SimulatorPanel::pushRequested, this,
@@ -200,7 +205,8 @@ void MainWindow::wireSignals() {
   connect(simulator_, &SimulatorPanel::optionsChanged, this, [this](const SimulatorOptions& o) {
     std::string error;
     if (link_.onSimulator() && !link_.setSimulatorOptions(o, &error))
-      statusBar()->showMessage(tr("Simulator options not applied: %1").arg(QString::fromStdString(error)), 8000);
+      statusBar()->showMessage(
+          tr("Simulator options not applied: %1").arg(QString::fromStdString(error)), 8000);
   });
 }
 
@@ -209,17 +215,21 @@ void MainWindow::connectSimulator() {
   if (!link_.connectSimulator(simulator_->options(), &error))
     QMessageBox::warning(this, tr("Simulator"), QString::fromStdString(error));
   link_.setParameters(tuning_->parameters());
-  if (view3d_) view3d_->setTarget(tuning_->parameters().setpoint[0], tuning_->parameters().setpoint[1]);
+  if (view3d_)
+    view3d_->setTarget(tuning_->parameters().setpoint[0], tuning_->parameters().setpoint[1]);
 }
 
 void MainWindow::connectSerial(const QString& path) {
   std::string error;
   if (path.isEmpty()) {
-    QMessageBox::warning(this, tr("Serial port"), tr("Type or choose a serial port first (e.g. /dev/ttyACM0)."));
+    QMessageBox::warning(this, tr("Serial port"),
+                         tr("Type or choose a serial port first (e.g. /dev/ttyACM0)."));
     return;
   }
   if (!link_.connectSerial(path.toStdString(), &error)) {
-    QMessageBox::warning(this, tr("Serial port"), tr("Could not connect to %1:\n%2").arg(path, QString::fromStdString(error)));
+    QMessageBox::warning(
+        this, tr("Serial port"),
+        tr("Could not connect to %1:\n%2").arg(path, QString::fromStdString(error)));
     return;
   }
   link_.setParameters(tuning_->parameters());
@@ -249,8 +259,27 @@ void MainWindow::onFrame() {
   measureFrameRate();
 }
 
+void MainWindow::resetAverages() {
+  avg_clock_.restart();
+  avg_frames_ = 0;
+  avg_cpu_mark_s_ = threadCpuSeconds();
+  avg_3d_fps_sum_ = 0.0;
+  avg_3d_samples_ = 0;
+}
+
+MainWindow::Averages MainWindow::averages() const {
+  Averages a;
+  a.seconds = avg_clock_.isValid() ? avg_clock_.elapsed() / 1000.0 : 0.0;
+  if (a.seconds <= 0) return a;
+  a.plot_fps = avg_frames_ / a.seconds;
+  a.gui_cpu_fraction = (threadCpuSeconds() - avg_cpu_mark_s_) / a.seconds;
+  a.view3d_fps = avg_3d_samples_ ? avg_3d_fps_sum_ / avg_3d_samples_ : 0.0;
+  return a;
+}
+
 void MainWindow::measureFrameRate() {
   ++frames_;
+  ++avg_frames_;
   const qint64 ms = fps_clock_.elapsed();
   if (ms < 1000) return;
   const double now_cpu = threadCpuSeconds();
@@ -265,19 +294,23 @@ void MainWindow::onStatusTick() {
   const bool connected = link_.connected();
   const LoopStatus s = link_.status();
   run_->showState(connected, s.state);
-  connection_->showStatus(connected, QString::fromStdString(link_.backendName()), s, link_.counters());
+  connection_->showStatus(connected, QString::fromStdString(link_.backendName()), s,
+                          link_.counters());
   simulator_->setEnabled(connected && link_.onSimulator());
   showFaultOnce(s);
   if (move_.hasData() && (s.state == LoopState::kRunning || last_state_ == LoopState::kRunning))
     metrics_->showMetrics(move_.metrics(), move_.elapsed());
   last_state_ = s.state;
   const double fps3d = view3d_ ? view3d_->measuredFps() : 0.0;
-  status_label_->setText(tr("%1 | loop p99 %2 µs, %3 overruns | plots %4 fps, 3D %5 fps")
-                             .arg(connected ? QString::fromUtf8(loopStateName(s.state)) : tr("not connected"))
-                             .arg(s.period.p99_us, 0, 'f', 0)
-                             .arg(s.overruns)
-                             .arg(plot_fps_, 0, 'f', 0)
-                             .arg(fps3d, 0, 'f', 0));
+  avg_3d_fps_sum_ += fps3d;
+  ++avg_3d_samples_;
+  status_label_->setText(
+      tr("%1 | loop p99 %2 µs, %3 overruns | plots %4 fps, 3D %5 fps")
+          .arg(connected ? QString::fromUtf8(loopStateName(s.state)) : tr("not connected"))
+          .arg(s.period.p99_us, 0, 'f', 0)
+          .arg(s.overruns)
+          .arg(plot_fps_, 0, 'f', 0)
+          .arg(fps3d, 0, 'f', 0));
   const QString rec = QString::fromStdString(link_.currentRecording());
   recording_label_->setText(rec.isEmpty() ? tr("not recording") : tr("recording: %1").arg(rec));
 }
@@ -293,25 +326,29 @@ void MainWindow::showFaultOnce(const LoopStatus& s) {
   shown_fault_ = s.fault;
   QString text = QString::fromUtf8(faultMessage(s.fault));
   if (s.fault_detail[0]) text += QStringLiteral(": ") + QString::fromUtf8(s.fault_detail);
-  fault_banner_->setText(tr("%1 — %2. The drives are off; press Reset (F8) to continue.")
-                             .arg(s.state == LoopState::kEstopped ? tr("EMERGENCY STOP") : tr("FAULT"), text));
+  fault_banner_->setText(
+      tr("%1 — %2. The drives are off; press Reset (F8) to continue.")
+          .arg(s.state == LoopState::kEstopped ? tr("EMERGENCY STOP") : tr("FAULT"), text));
   fault_banner_->show();
 }
 
 void MainWindow::exportPlots(const QString& given) {
   QString path = given;
-  if (path.isEmpty()) path = QFileDialog::getSaveFileName(this, tr("Export plots"), "cranelab-plots.png", "PNG (*.png)");
+  if (path.isEmpty())
+    path =
+        QFileDialog::getSaveFileName(this, tr("Export plots"), "cranelab-plots.png", "PNG (*.png)");
   if (path.isEmpty()) return;
   if (!plots_->renderImage().save(path, "PNG"))
     QMessageBox::warning(this, tr("Export plots"), tr("Could not write %1").arg(path));
 }
 
 void MainWindow::showAbout() {
-  QMessageBox::about(this, tr("About CraneLab"),
-                     tr("<b>CraneLab %1</b><p>Operator and lab program for a laboratory tower crane: "
-                        "SMC and ISMC after \"Robust integral sliding mode control of tower cranes\", "
-                        "on a simulator or the real crane over serial.</p>")
-                         .arg(CRANELAB_VERSION));
+  QMessageBox::about(
+      this, tr("About CraneLab"),
+      tr("<b>CraneLab %1</b><p>Operator and lab program for a laboratory tower crane: "
+         "SMC and ISMC after \"Robust integral sliding mode control of tower cranes\", "
+         "on a simulator or the real crane over serial.</p>")
+          .arg(CRANELAB_VERSION));
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

@@ -24,10 +24,10 @@ class RunControls;
 class SimulatorPanel;
 
 struct MainWindowOptions {
-  bool with_3d_view = true;          ///< false where no GL is available (offscreen tests)
-  bool connect_simulator = true;     ///< connect to the built-in simulator at start-up
-  bool restore_settings = true;      ///< QSettings: layout, last gains, connection
-  int frame_interval_ms = 33;        ///< drain + redraw timer (~60 Hz)
+  bool with_3d_view = true;       ///< false where no GL is available (offscreen tests)
+  bool connect_simulator = true;  ///< connect to the built-in simulator at start-up
+  bool restore_settings = true;   ///< QSettings: layout, last gains, connection
+  int frame_interval_ms = 33;     ///< drain + redraw timer (~60 Hz)
 };
 
 class MainWindow : public QMainWindow {
@@ -47,6 +47,12 @@ class MainWindow : public QMainWindow {
   double plotFps() const { return plot_fps_; }
   /// Fraction of one core the GUI thread used over the last second.
   double guiCpuFraction() const { return gui_cpu_; }
+  /// Averages since the last resetAverages(): frames per second and GUI-thread core fraction.
+  struct Averages {
+    double plot_fps = 0, view3d_fps = 0, gui_cpu_fraction = 0, seconds = 0;
+  };
+  Averages averages() const;
+  void resetAverages();
 
  public slots:
   void startRun();
@@ -94,6 +100,10 @@ class MainWindow : public QMainWindow {
   double plot_fps_ = 0.0, gui_cpu_ = 0.0;
   double cpu_mark_s_ = 0.0;
   QElapsedTimer fps_clock_;
+  QElapsedTimer avg_clock_;
+  long avg_frames_ = 0;
+  double avg_cpu_mark_s_ = 0.0, avg_3d_fps_sum_ = 0.0;
+  int avg_3d_samples_ = 0;
 };
 
 }  // namespace cranelab::ui

@@ -1,5 +1,6 @@
 #include "gui/gui_app.h"
 
+#include <cstdio>
 #include <iostream>
 
 #include <QApplication>
@@ -24,8 +25,10 @@ struct GuiOptions {
   std::string screenshot;
   double quit_after_s = 0;
   double move_after_s = -1;  ///< press Move after this long (demo / screenshot)
+  double stats_after_s = 0;  ///< start the averages printed at quit after this long
   bool no_settings = false;
   bool no_3d = false;
+  int loop_priority = 50;
 };
 
 ui::PresetIo presetIo() {
@@ -64,6 +67,16 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
             [&](const std::string& f, const std::string& v) {
               o.move_after_s = cli::parseNumber(f, v, 0, 86400, "seconds in [0, 86400]");
             });
+  ap.option("--stats-after", "S",
+            "average the frame rates and CPU printed at quit from S seconds on",
+            [&](const std::string& f, const std::string& v) {
+              o.stats_after_s = cli::parseNumber(f, v, 0, 86400, "seconds in [0, 86400]");
+            });
+  ap.option(
+      "--priority", "N", "SCHED_FIFO priority of the loop thread, [0, 99]; 0 = normal (default 50)",
+      [&](const std::string& f, const std::string& v) {
+        o.loop_priority = static_cast<int>(cli::parseNumber(f, v, 0, 99, "an integer in [0, 99]"));
+      });
   ap.flag("--no-3d", "no 3D view (remote desktops without OpenGL; benchmarks)",
           [&] { o.no_3d = true; });
   ap.flag("--no-settings", "neither restore nor save the window's settings",
@@ -91,6 +104,7 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
 
   app::SessionConfig config;
   config.version = CRANELAB_VERSION;
+  config.loop.realtime_priority = o.loop_priority;
   app::RuntimeSession session(config);
   ui::MainWindowOptions options;
   options.restore_settings = !o.no_settings;
@@ -101,6 +115,11 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
   if (o.move_after_s >= 0)
     QTimer::singleShot(static_cast<int>(o.move_after_s * 1000), &window,
                        [&] { window.tuningPanel()->requestMove(); });
+  if (o.stats_after_s > 0)
+    QTimer::singleShot(static_cast<int>(o.stats_after_s * 1000), &window, [&] {
+      window.resetAverages();
+      session.clearLoopStatistics();
+    });
   if (o.quit_after_s > 0) {
     QTimer::singleShot(static_cast<int>(o.quit_after_s * 1000), &window, [&] {
       if (!o.screenshot.empty()) {
@@ -108,8 +127,14 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
         if (!shot.save(QString::fromStdString(o.screenshot)))
           std::cerr << "cannot write " << o.screenshot << "\n";
       }
-      std::cout << "plots " << window.plotFps() << " fps, gui thread "
-                << 100 * window.guiCpuFraction() << " % of a core\n";
+      const ui::MainWindow::Averages a = window.averages();
+      const LoopStatus st = session.status();
+      std::printf(
+          "over %.0f s: plots %.1f fps, 3D %.1f fps, gui thread %.1f %% of a core; loop period "
+          "p50 %.0f us, p99 %.0f us, max %.0f us, %llu overruns\n",
+          a.seconds, a.plot_fps, a.view3d_fps, 100 * a.gui_cpu_fraction, st.period.p50_us,
+          st.period.p99_us, st.period.max_us, static_cast<unsigned long long>(st.overruns));
+      std::fflush(stdout);
       window.close();
     });
   }

@@ -66,6 +66,10 @@ class RuntimeSession final : public ui::RuntimeLink {
   std::string recordingFolder() const override { return folder_; }
   std::string currentRecording() const override;
 
+  /// Restarts the loop's period statistics (benchmarks measure a phase of a run).
+  void clearLoopStatistics() {
+    if (loop_) loop_->clearStatistics();
+  }
   /// The next recording goes to this file instead of a fresh name in the folder.
   void recordNextRunTo(const std::string& csv_path) { next_recording_ = csv_path; }
   const recording::RunRecorder& recorder() const { return recorder_; }
