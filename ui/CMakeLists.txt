@@ -6,6 +6,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/view3d/CMakeLists.txt)
 endif()
 
 add_library(cranelab_ui STATIC
+  emergency_stop_keys.cpp
   main_window.cpp
   ui_settings.cpp
   panels/connection_panel.cpp

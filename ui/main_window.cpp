@@ -10,6 +10,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
 #include <QShortcut>
@@ -20,6 +21,7 @@
 #include <QUrl>
 #include <QVBoxLayout>
 
+#include "emergency_stop_keys.h"
 #include "panels/connection_panel.h"
 #include "panels/metrics_panel.h"
 #include "panels/run_controls.h"
@@ -76,6 +78,8 @@ MainWindow::MainWindow(RuntimeLink& link, PresetIo presets, const MainWindowOpti
   cpu_mark_s_ = threadCpuSeconds();
   resetAverages();
   onStatusTick();
+  // Start with the focus away from the port path (the one free-text field, where Space types).
+  run_->setFocus();
 }
 
 MainWindow::~MainWindow() = default;
@@ -168,12 +172,9 @@ void MainWindow::buildMenus() {
 }
 
 void MainWindow::installShortcuts() {
-  // The emergency stop must work whatever has focus: application-wide shortcuts.
-  for (const QKeySequence& key : {QKeySequence(Qt::Key_Escape), QKeySequence(Qt::Key_Space)}) {
-    auto* sc = new QShortcut(key, this);
-    sc->setContext(Qt::ApplicationShortcut);
-    connect(sc, &QShortcut::activated, this, &MainWindow::emergencyStop);
-  }
+  // The emergency stop must work whatever has focus, modal dialogs included.
+  auto* keys = new EmergencyStopKeys(this);
+  connect(keys, &EmergencyStopKeys::triggered, this, &MainWindow::emergencyStop);
 }
 
 void MainWindow::wireSignals() {
@@ -211,6 +212,8 @@ void MainWindow::wireSignals() {
 }
 
 void MainWindow::connectSimulator() {
+  plots_->clear();  // a new connection restarts the loop's clock at 0
+  move_ = MoveTracker{};
   std::string error;
   if (!link_.connectSimulator(simulator_->options(), &error))
     QMessageBox::warning(this, tr("Simulator"), QString::fromStdString(error));
@@ -226,6 +229,8 @@ void MainWindow::connectSerial(const QString& path) {
                          tr("Type or choose a serial port first (e.g. /dev/ttyACM0)."));
     return;
   }
+  plots_->clear();
+  move_ = MoveTracker{};
   if (!link_.connectSerial(path.toStdString(), &error)) {
     QMessageBox::warning(
         this, tr("Serial port"),

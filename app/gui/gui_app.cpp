@@ -79,6 +79,7 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
       });
   ap.flag("--no-3d", "no 3D view (remote desktops without OpenGL; benchmarks)",
           [&] { o.no_3d = true; });
+  ap.flag("--help", "show this help", [&] { throw cli::UsageError{ap.usage()}; });
   ap.flag("--no-settings", "neither restore nor save the window's settings",
           [&] { o.no_settings = true; });
   ap.parse(args);
@@ -91,6 +92,10 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
   try {
     o = parseGuiOptions(args);
   } catch (const cli::UsageError& e) {
+    if (e.message.rfind("usage:", 0) == 0) {
+      std::cout << e.message;
+      return 0;
+    }
     std::cerr << "cranelab gui: " << e.message << "\n";
     return 2;
   }

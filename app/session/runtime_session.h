@@ -17,10 +17,11 @@ class SimulatorBackend;
 
 namespace cranelab::app {
 
-/// Normal scheduling by default. SCHED_FIFO (LoopConfig::realtime_priority, `cranelab run
-/// --priority`) was measured on this 2-core VM: it did not remove the overruns, which come
-/// from the VM being descheduled, and over the emulator's pty it made sensor gaps after
-/// such stalls more frequent (3 of 3 runs faulted against 1 of 3).
+/// Normal scheduling unless the caller asks for SCHED_FIFO (LoopConfig::realtime_priority).
+/// Measured on this 2-core VM: beside the GUI's software GL, FIFO 50 cut the loop's p99
+/// from 6.3 ms to 1.3 ms (the GUI uses it); headless over the emulator's pty it made sensor
+/// gaps after VM stalls more frequent (3 of 3 runs faulted against 1 of 3), so
+/// `cranelab run` uses it only with --priority.
 inline LoopConfig defaultSessionLoop() {
   return LoopConfig{};
 }

@@ -138,9 +138,26 @@ TEST(MainWindow, EscapeAndSpaceTriggerTheEmergencyStop) {
   MainWindow window(link, filePresets(), offscreenOptions());
   window.show();
   QApplication::setActiveWindow(&window);
-  QTest::keyClick(&window, Qt::Key_Escape);
-  QTest::keyClick(&window, Qt::Key_Space);
+  window.runControls()->setFocus();  // a neutral widget (the start button is disabled here)
+  QTest::keyClick(QApplication::focusWidget(), Qt::Key_Escape);
+  QTest::keyClick(QApplication::focusWidget(), Qt::Key_Space);
   EXPECT_EQ(link.estops, 2);
+  // In a number field both stop too; in a free-text field (the port path) Space types.
+  QDoubleSpinBox* field = window.tuningPanel()->knob(0, 0)->spinBox();
+  field->setFocus();
+  QTest::keyClick(QApplication::focusWidget(), Qt::Key_Space);
+  QTest::keyClick(QApplication::focusWidget(), Qt::Key_Escape);
+  EXPECT_EQ(link.estops, 4);
+  auto* port = window.findChild<QComboBox*>(QString(), Qt::FindChildrenRecursively);
+  for (QComboBox* c : window.findChildren<QComboBox*>())
+    if (c->isEditable()) port = c;
+  ASSERT_TRUE(port && port->isEditable());
+  port->setEnabled(true);
+  port->setFocus();
+  QTest::keyClick(QApplication::focusWidget(), Qt::Key_Space);
+  EXPECT_EQ(link.estops, 4);
+  QTest::keyClick(QApplication::focusWidget(), Qt::Key_Escape);
+  EXPECT_EQ(link.estops, 5);
   window.close();
   EXPECT_GE(link.disconnects, 1);  // closing stops the loop
 }

@@ -38,13 +38,16 @@ ConnectionPanel::ConnectionPanel(QWidget* parent) : QWidget(parent) {
   connect_ = new QPushButton(tr("Connect"));
   disconnect_ = new QPushButton(tr("Disconnect"));
   connect(connect_, &QPushButton::clicked, this, [this] {
-    if (serial_->isChecked()) emit connectSerialRequested(serialPath());
-    else emit connectSimulatorRequested();
+    if (serial_->isChecked())
+      emit connectSerialRequested(serialPath());
+    else
+      emit connectSimulatorRequested();
   });
   connect(disconnect_, &QPushButton::clicked, this, &ConnectionPanel::disconnectRequested);
   auto* buttons = new QHBoxLayout;
   light_ = new QLabel(light("#999"));
-  light_->setToolTip(tr("Grey: not connected; green: connected; amber: stopped by e-stop; red: fault"));
+  light_->setToolTip(
+      tr("Grey: not connected; green: connected; amber: stopped by e-stop; red: fault"));
   buttons->addWidget(light_);
   buttons->addWidget(connect_);
   buttons->addWidget(disconnect_);
@@ -73,10 +76,18 @@ void ConnectionPanel::refreshPorts() {
   port_->setCurrentText(typed);
 }
 
-bool ConnectionPanel::serialSelected() const { return serial_->isChecked(); }
-QString ConnectionPanel::serialPath() const { return port_->currentText().trimmed(); }
-void ConnectionPanel::setSerialPath(const QString& path) { port_->setCurrentText(path); }
-void ConnectionPanel::setSerialSelected(bool serial) { (serial ? serial_ : simulator_)->setChecked(true); }
+bool ConnectionPanel::serialSelected() const {
+  return serial_->isChecked();
+}
+QString ConnectionPanel::serialPath() const {
+  return port_->currentText().trimmed();
+}
+void ConnectionPanel::setSerialPath(const QString& path) {
+  port_->setCurrentText(path);
+}
+void ConnectionPanel::setSerialSelected(bool serial) {
+  (serial ? serial_ : simulator_)->setChecked(true);
+}
 
 void ConnectionPanel::showStatus(bool connected, const QString& backend, const LoopStatus& s,
                                  const LinkCounters& c) {
@@ -85,13 +96,14 @@ void ConnectionPanel::showStatus(bool connected, const QString& backend, const L
   simulator_->setEnabled(!connected);
   serial_->setEnabled(!connected);
   port_->setEnabled(!connected);
-  const char* color = !connected ? "#999"
-                      : s.state == LoopState::kFault ? "#d00"
+  const char* color = !connected                        ? "#999"
+                      : s.state == LoopState::kFault    ? "#d00"
                       : s.state == LoopState::kEstopped ? "#e90"
-                                                         : "#2a2";
+                                                        : "#2a2";
   light_->setText(light(color));
-  backend_->setText(connected ? tr("%1 — %2").arg(backend, QString::fromUtf8(loopStateName(s.state)))
-                              : tr("not connected"));
+  backend_->setText(connected
+                        ? tr("%1 — %2").arg(backend, QString::fromUtf8(loopStateName(s.state)))
+                        : tr("not connected"));
   counters_->setText(tr("frames %1 rx, %2 lost, %3 repeated, %4 corrupted")
                          .arg(c.frames_received)
                          .arg(c.frames_lost)

@@ -20,29 +20,37 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
   auto* inner = new QVBoxLayout(box);
   table_ = new QLabel;
   table_->setTextFormat(Qt::RichText);
-  table_->setToolTip(tr("Rise 10-90 % of the move; steady-state error = mean |e| over the last second; "
-                        "swing settled = |angle| stays below 0.5°"));
+  table_->setToolTip(
+      tr("Rise 10-90 % of the move; steady-state error = mean |e| over the last second; "
+         "swing settled = |angle| stays below 0.5°"));
   inner->addWidget(table_);
   layout->addWidget(box);
   clearMetrics();
 }
 
-void MetricsPanel::clearMetrics() { table_->setText(tr("<i>no move yet: set the targets and press Move</i>")); }
+void MetricsPanel::clearMetrics() {
+  table_->setText(tr("<i>no move yet: set the targets and press Move</i>"));
+}
 
-QString MetricsPanel::text() const { return table_->text(); }
+QString MetricsPanel::text() const {
+  return table_->text();
+}
 
 void MetricsPanel::showMetrics(const MoveMetrics& m, double elapsed_s) {
   const double deg = 180.0 / M_PI;
   const QString row = "<tr><td>%1</td><td align=right>%2</td><td align=right>%3</td></tr>";
   QString html = "<table cellspacing=3><tr><td></td><td><b>x</b></td><td><b>θ</b></td></tr>";
   html += row.arg(tr("rise"), num(m.x.rise_time_s, 2, "s"), num(m.theta.rise_time_s, 2, "s"));
-  html += row.arg(tr("overshoot"), num(m.x.overshoot_percent, 2, "%"), num(m.theta.overshoot_percent, 2, "%"));
+  html += row.arg(tr("overshoot"), num(m.x.overshoot_percent, 2, "%"),
+                  num(m.theta.overshoot_percent, 2, "%"));
   html += row.arg(tr("steady error"), num(m.x.steady_state_error * 1000, 2, "mm"),
                   num(m.theta.steady_state_error * deg, 3, "°"));
-  html += row.arg(tr("peak effort"), num(m.x.peak_effort, 2, "N"), num(m.theta.peak_effort, 2, "N·m"));
-  html += QString("</table>") + tr("swing settled: α %1, β %2 (after %3 s)")
-                                     .arg(num(m.alpha_settle_time_s, 2, "s"), num(m.beta_settle_time_s, 2, "s"))
-                                     .arg(elapsed_s, 0, 'f', 1);
+  html +=
+      row.arg(tr("peak effort"), num(m.x.peak_effort, 2, "N"), num(m.theta.peak_effort, 2, "N·m"));
+  html += QString("</table>") +
+          tr("swing settled: α %1, β %2 (after %3 s)")
+              .arg(num(m.alpha_settle_time_s, 2, "s"), num(m.beta_settle_time_s, 2, "s"))
+              .arg(elapsed_s, 0, 'f', 1);
   table_->setText(html);
 }
 

@@ -21,12 +21,16 @@ SimulatorPanel::SimulatorPanel(QWidget* parent) : QWidget(parent) {
   auto* form = new QFormLayout(box);
   auto* push_alpha = new QPushButton(tr("Push α"));
   auto* push_beta = new QPushButton(tr("Push β"));
-  push_alpha->setToolTip(tr("An impulse on the in-plane swing (%1 rad/s) (Ctrl+1)").arg(kPushRadPerS));
-  push_beta->setToolTip(tr("An impulse on the out-of-plane swing (%1 rad/s) (Ctrl+2)").arg(kPushRadPerS));
+  push_alpha->setToolTip(
+      tr("An impulse on the in-plane swing (%1 rad/s) (Ctrl+1)").arg(kPushRadPerS));
+  push_beta->setToolTip(
+      tr("An impulse on the out-of-plane swing (%1 rad/s) (Ctrl+2)").arg(kPushRadPerS));
   push_alpha->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_1));
   push_beta->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_2));
-  connect(push_alpha, &QPushButton::clicked, this, [this] { emit pushRequested(kAlpha, kPushRadPerS); });
-  connect(push_beta, &QPushButton::clicked, this, [this] { emit pushRequested(kBeta, kPushRadPerS); });
+  connect(push_alpha, &QPushButton::clicked, this,
+          [this] { emit pushRequested(kAlpha, kPushRadPerS); });
+  connect(push_beta, &QPushButton::clicked, this,
+          [this] { emit pushRequested(kBeta, kPushRadPerS); });
   auto* pushes = new QHBoxLayout;
   pushes->addWidget(push_alpha);
   pushes->addWidget(push_beta);
@@ -35,7 +39,8 @@ SimulatorPanel::SimulatorPanel(QWidget* parent) : QWidget(parent) {
   noise_->setToolTip(tr("Gaussian encoder noise on top of the quantisation"));
   friction_ = new QCheckBox(tr("Friction in the plant"));
   friction_->setChecked(true);
-  friction_->setToolTip(tr("The uncertainty of the paper's study: the controller's model has none"));
+  friction_->setToolTip(
+      tr("The uncertainty of the paper's study: the controller's model has none"));
   mass_scale_ = new QDoubleSpinBox;
   mass_scale_->setRange(0.25, 4.0);
   mass_scale_->setSingleStep(0.25);

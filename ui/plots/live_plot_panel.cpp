@@ -21,8 +21,8 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr int kInputsPlot = 3;
 
 std::array<double, kChannelCount> channelValues(const TelemetrySample& s) {
-  return {s.q[kX], s.setpoint[0], s.q[kTheta], s.setpoint[1], s.q[kAlpha], s.q[kBeta],
-          s.force[0], s.force[1], s.duty[0], s.duty[1]};
+  return {s.q[kX],    s.setpoint[0], s.q[kTheta], s.setpoint[1], s.q[kAlpha],
+          s.q[kBeta], s.force[0],    s.force[1],  s.duty[0],     s.duty[1]};
 }
 }  // namespace
 
@@ -40,14 +40,24 @@ LivePlotPanel::LivePlotPanel(QWidget* parent) : QWidget(parent) {
     std::vector<std::tuple<const char*, QColor, bool, Channel>> series;
   };
   const Spec specs[] = {
-      {"Trolley position", "x (m)", 1.0,
-       {{"x", QColor(31, 119, 180), false, Channel::kX}, {"x_d", QColor(120, 120, 120), true, Channel::kXd}}},
-      {"Jib rotation", "θ (deg)", kRadToDeg,
+      {"Trolley position",
+       "x (m)",
+       1.0,
+       {{"x", QColor(31, 119, 180), false, Channel::kX},
+        {"x_d", QColor(120, 120, 120), true, Channel::kXd}}},
+      {"Jib rotation",
+       "θ (deg)",
+       kRadToDeg,
        {{"θ", QColor(214, 39, 40), false, Channel::kTheta},
         {"θ_d", QColor(120, 120, 120), true, Channel::kThetad}}},
-      {"Payload swing", "angle (deg)", kRadToDeg,
-       {{"α", QColor(44, 160, 44), false, Channel::kAlpha}, {"β", QColor(148, 103, 189), false, Channel::kBeta}}},
-      {"Control inputs", "force (N, N·m)", 1.0,
+      {"Payload swing",
+       "angle (deg)",
+       kRadToDeg,
+       {{"α", QColor(44, 160, 44), false, Channel::kAlpha},
+        {"β", QColor(148, 103, 189), false, Channel::kBeta}}},
+      {"Control inputs",
+       "force (N, N·m)",
+       1.0,
        {{"F_x", QColor(31, 119, 180), false, Channel::kFx},
         {"F_θ", QColor(214, 39, 40), false, Channel::kFtheta}}},
   };
@@ -90,14 +100,16 @@ void LivePlotPanel::buildToolbar(QWidget* bar) {
   row->addWidget(auto_range_);
   inputs_ = new QComboBox;
   inputs_->addItems({tr("Inputs: force"), tr("Inputs: PWM duty")});
-  inputs_->setToolTip(tr("Show the controller's force demand or the PWM duty written to the drives"));
+  inputs_->setToolTip(
+      tr("Show the controller's force demand or the PWM duty written to the drives"));
   connect(inputs_, &QComboBox::currentIndexChanged, this, [this](int i) {
     const bool pwm = i == 1;
     channels_[kInputsPlot] = pwm ? std::vector{Channel::kUx, Channel::kUtheta}
                                  : std::vector{Channel::kFx, Channel::kFtheta};
     plots_[kInputsPlot]->setSeriesName(0, pwm ? "U_x" : "F_x");
     plots_[kInputsPlot]->setSeriesName(1, pwm ? "U_θ" : QString::fromUtf8("F_θ"));
-    plots_[kInputsPlot]->setValueLabel(pwm ? tr("duty (-1..1)") : QString::fromUtf8("force (N, N·m)"));
+    plots_[kInputsPlot]->setValueLabel(pwm ? tr("duty (-1..1)")
+                                           : QString::fromUtf8("force (N, N·m)"));
     refresh();
   });
   row->addWidget(inputs_);
@@ -105,7 +117,10 @@ void LivePlotPanel::buildToolbar(QWidget* bar) {
 }
 
 void LivePlotPanel::appendSamples(const std::vector<TelemetrySample>& samples) {
-  for (const TelemetrySample& s : samples) history_.append(s.t_s, channelValues(s));
+  for (const TelemetrySample& s : samples) {
+    if (history_.size() && s.t_s < history_.latestTime()) history_.clear();  // a new loop clock
+    history_.append(s.t_s, channelValues(s));
+  }
 }
 
 void LivePlotPanel::clear() {
@@ -119,8 +134,12 @@ void LivePlotPanel::setWindowSeconds(double seconds) {
   history_.setCapacity(static_cast<int>(std::ceil(seconds * 1000.0 * 4)));
 }
 
-double LivePlotPanel::windowSeconds() const { return window_->value(); }
-bool LivePlotPanel::paused() const { return pause_->isChecked(); }
+double LivePlotPanel::windowSeconds() const {
+  return window_->value();
+}
+bool LivePlotPanel::paused() const {
+  return pause_->isChecked();
+}
 
 void LivePlotPanel::setPaused(bool paused) {
   if (pause_->isChecked() != paused) pause_->setChecked(paused);
@@ -160,6 +179,8 @@ void LivePlotPanel::drawPlot(int plot, double t_begin, double t_end) {
   tp.setValueRange(lo - margin, hi + margin);
 }
 
-QImage LivePlotPanel::renderImage() { return grab().toImage(); }
+QImage LivePlotPanel::renderImage() {
+  return grab().toImage();
+}
 
 }  // namespace cranelab::ui

@@ -8,7 +8,17 @@
 namespace cranelab::ui {
 
 enum class Channel : int {
-  kX, kXd, kTheta, kThetad, kAlpha, kBeta, kFx, kFtheta, kUx, kUtheta, kCount
+  kX,
+  kXd,
+  kTheta,
+  kThetad,
+  kAlpha,
+  kBeta,
+  kFx,
+  kFtheta,
+  kUx,
+  kUtheta,
+  kCount
 };
 constexpr int kChannelCount = static_cast<int>(Channel::kCount);
 

@@ -55,7 +55,9 @@ int GainKnob::sliderPosition(double v) const {
   return static_cast<int>(std::lround((v - spec_.min) / (spec_.max - spec_.min) * kSliderSteps));
 }
 
-double GainKnob::value() const { return spin_->value(); }
+double GainKnob::value() const {
+  return spin_->value();
+}
 
 void GainKnob::setValueSilently(double v) {
   const QSignalBlocker b1(spin_), b2(slider_);

@@ -10,11 +10,11 @@ class QSlider;
 namespace cranelab::ui {
 
 struct KnobSpec {
-  QString name;    ///< e.g. "λ1 x"
-  QString unit;    ///< e.g. "1/s"
+  QString name;  ///< e.g. "λ1 x"
+  QString unit;  ///< e.g. "1/s"
   double min = 0, max = 1, step = 0.01;
   int decimals = 3;
-  QString help;    ///< what the gain does, for the tooltip
+  QString help;  ///< what the gain does, for the tooltip
 };
 
 class GainKnob : public QWidget {

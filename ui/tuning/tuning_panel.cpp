@@ -35,7 +35,8 @@ const GainRow kGainRows[5] = {
     {"λ2", "1/s²", "1/s²", 30, 10, "integral weight (ISMC only; SMC ignores it)"},
     {"λ3", "m/(rad·s)", "1/s", 5, 5, "weight of the swing angle in s"},
     {"α", "m/rad", "-", 2, 2, "weight of the swing rate in s; eq. 35 needs L²m2+J2 > α L m2 (x_d)"},
-    {"K", "m/s²", "rad/s²", 20, 40, "switching gain in s' = -K sat(s, ε); ISMC needs K above the Coulomb level A·μ"},
+    {"K", "m/s²", "rad/s²", 20, 40,
+     "switching gain in s' = -K sat(s, ε); ISMC needs K above the Coulomb level A·μ"},
 };
 
 Vec2* gainField(SlidingGains& g, int row) {
@@ -51,18 +52,22 @@ TuningPanel::TuningPanel(QWidget* parent) : QWidget(parent) {
   controller_->addItem(tr("SMC (eq. 14)"));
   controller_->addItem(tr("ISMC (eq. 18)"));
   controller_->setCurrentIndex(1);
-  controller_->setToolTip(tr("Switching while running is bumpless"));
+  controller_->setToolTip(
+      tr("Each controller keeps its own gains. Switching to ISMC while running "
+         "is bumpless (the integral takes over the force); to SMC the force may jump"));
   connect(controller_, &QComboBox::currentIndexChanged, this, [this](int i) {
     showGains(gains_[i]);
     reaching_free_->setEnabled(i == 1);
     emitChanged();
   });
   top->addRow(tr("Controller"), controller_);
-  epsilon_ = new GainKnob({"ε", "", 0.0, 5.0, 0.05, 3, tr("boundary layer of sat(s, ε), eq. 26; 0 = sign")});
+  epsilon_ = new GainKnob(
+      {"ε", "", 0.0, 5.0, 0.05, 3, tr("boundary layer of sat(s, ε), eq. 26; 0 = sign")});
   connect(epsilon_, &GainKnob::valueChanged, this, [this] { emitChanged(); });
   top->addRow(tr("Boundary layer"), epsilon_);
   reaching_free_ = new QCheckBox(tr("Reaching-free start (s(0) = 0)"));
-  reaching_free_->setToolTip(tr("ISMC: initialise the integral so that the run starts on the surface"));
+  reaching_free_->setToolTip(
+      tr("ISMC: initialise the integral so that the run starts on the surface"));
   connect(reaching_free_, &QCheckBox::toggled, this, [this] { emitChanged(); });
   top->addRow(QString(), reaching_free_);
   layout->addLayout(top);
@@ -133,11 +138,13 @@ QWidget* TuningPanel::buildPresetRow() {
   auto* good = new QPushButton(tr("Known good"));
   good->setToolTip(tr("Reset this controller's gains and ε to the shipped, checked defaults"));
   connect(load, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Load gains"), preset_folder_, "Gains (*.json)");
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Load gains"), preset_folder_, "Gains (*.json)");
     if (!path.isEmpty()) loadPreset(path);
   });
   connect(save, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save gains"), preset_folder_, "Gains (*.json)");
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Save gains"), preset_folder_, "Gains (*.json)");
     if (!path.isEmpty()) savePreset(path);
   });
   connect(good, &QPushButton::clicked, this, &TuningPanel::resetToKnownGood);
@@ -150,7 +157,8 @@ QWidget* TuningPanel::buildPresetRow() {
 void TuningPanel::showGains(const SlidingGains& g) {
   SlidingGains copy = g;
   for (int r = 0; r < 5; ++r)
-    for (int axis = 0; axis < 2; ++axis) knobs_[r][axis]->setValueSilently((*gainField(copy, r))[axis]);
+    for (int axis = 0; axis < 2; ++axis)
+      knobs_[r][axis]->setValueSilently((*gainField(copy, r))[axis]);
 }
 
 void TuningPanel::onKnobChanged() {
@@ -187,10 +195,12 @@ void TuningPanel::setParameters(const RuntimeParameters& p) {
 
 RuntimeParameters TuningPanel::parameters() const {
   RuntimeParameters p = applied_;
-  p.controller.type = controller_->currentIndex() == 1 ? ControllerType::kIsmc : ControllerType::kSmc;
+  p.controller.type =
+      controller_->currentIndex() == 1 ? ControllerType::kIsmc : ControllerType::kSmc;
   p.controller.gains = gains_[controller_->currentIndex()];
   p.controller.epsilon = epsilon_->value();
-  p.controller.reaching_free = reaching_free_->isChecked() && p.controller.type == ControllerType::kIsmc;
+  p.controller.reaching_free =
+      reaching_free_->isChecked() && p.controller.type == ControllerType::kIsmc;
   return p;
 }
 

@@ -70,7 +70,8 @@ class TuningPanel : public QWidget {
   void onKnobChanged();
   void emitChanged();
 
-  std::array<SlidingGains, 2> gains_{defaultGains(ControllerType::kSmc), defaultGains(ControllerType::kIsmc)};
+  std::array<SlidingGains, 2> gains_{defaultGains(ControllerType::kSmc),
+                                     defaultGains(ControllerType::kIsmc)};
   RuntimeParameters applied_;  ///< the last set-points moved to, limits, reaching_free
   QComboBox* controller_ = nullptr;
   GainKnob* epsilon_ = nullptr;
