@@ -13,7 +13,9 @@ Vec2* field(SlidingGains& g, int i) {
   return f[i];
 }
 
-QString prefix(ControllerType t) { return t == ControllerType::kIsmc ? "gains/ismc/" : "gains/smc/"; }
+QString prefix(ControllerType t) {
+  return t == ControllerType::kIsmc ? "gains/ismc/" : "gains/smc/";
+}
 
 SlidingGains readGains(const QSettings& s, ControllerType t) {
   SlidingGains g = defaultGains(t);
@@ -44,19 +46,22 @@ void saveTuning(QSettings* s, const TuningPanel& panel) {
   for (ControllerType t : {ControllerType::kSmc, ControllerType::kIsmc}) {
     SlidingGains g = panel.gainsFor(t);
     for (int i = 0; i < 5; ++i)
-      s->setValue(prefix(t) + kGainNames[i], QStringList{QString::number((*field(g, i))[0], 'g', 17),
-                                                          QString::number((*field(g, i))[1], 'g', 17)});
+      s->setValue(prefix(t) + kGainNames[i],
+                  QStringList{QString::number((*field(g, i))[0], 'g', 17),
+                              QString::number((*field(g, i))[1], 'g', 17)});
   }
 }
 
 void loadTuning(const QSettings& s, RuntimeParameters* p, TuningPanel* panel) {
-  p->controller.type = s.value("tuning/controller", "ismc").toString() == "smc" ? ControllerType::kSmc
-                                                                              : ControllerType::kIsmc;
+  p->controller.type = s.value("tuning/controller", "ismc").toString() == "smc"
+                           ? ControllerType::kSmc
+                           : ControllerType::kIsmc;
   p->controller.epsilon = readNumber(s, "tuning/epsilon", 2.0, 0.0, 5.0);
   p->controller.reaching_free = s.value("tuning/reaching_free", false).toBool();
   p->setpoint[0] = readNumber(s, "tuning/x_d", p->setpoint[0], 0.0, 1.0);
   p->setpoint[1] = readNumber(s, "tuning/theta_d", p->setpoint[1], -M_PI, M_PI);
-  for (ControllerType t : {ControllerType::kSmc, ControllerType::kIsmc}) panel->setGainsFor(t, readGains(s, t));
+  for (ControllerType t : {ControllerType::kSmc, ControllerType::kIsmc})
+    panel->setGainsFor(t, readGains(s, t));
   p->controller.gains = readGains(s, p->controller.type);
 }
 

@@ -28,6 +28,8 @@ void MoveTracker::add(const std::vector<TelemetrySample>& samples) {
   }
 }
 
-MoveMetrics MoveTracker::metrics() const { return computeMetrics(samples_, start_, target_); }
+MoveMetrics MoveTracker::metrics() const {
+  return computeMetrics(samples_, start_, target_);
+}
 
 }  // namespace cranelab::ui
