@@ -10,6 +10,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPainter>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
@@ -335,6 +336,16 @@ void MainWindow::showFaultOnce(const LoopStatus& s) {
       tr("%1 — %2. The drives are off; press Reset (F8) to continue.")
           .arg(s.state == LoopState::kEstopped ? tr("EMERGENCY STOP") : tr("FAULT"), text));
   fault_banner_->show();
+}
+
+QImage MainWindow::screenshot() {
+  QImage shot = grab().toImage().convertToFormat(QImage::Format_RGB32);
+  if (view3d_ && view3d_->isVisible()) {
+    QPainter p(&shot);
+    p.drawImage(view3d_->mapTo(this, QPoint(0, 0)) * devicePixelRatioF(),
+                view3d_->grabFramebuffer());
+  }
+  return shot;
 }
 
 void MainWindow::exportPlots(const QString& given) {

@@ -43,6 +43,9 @@ class MainWindow : public QMainWindow {
   CraneView3D* view3d() const { return view3d_; }
   MetricsPanel* metricsPanel() const { return metrics_; }
   QLabel* faultBanner() const { return fault_banner_; }
+  /// The window as the operator sees it: the widgets plus the 3D view's own frame (a
+  /// QWidget::grab() leaves the native GL window out).
+  QImage screenshot();
   /// Plot refreshes per second over the last second.
   double plotFps() const { return plot_fps_; }
   /// Fraction of one core the GUI thread used over the last second.

@@ -128,7 +128,7 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
   if (o.quit_after_s > 0) {
     QTimer::singleShot(static_cast<int>(o.quit_after_s * 1000), &window, [&] {
       if (!o.screenshot.empty()) {
-        const QImage shot = window.grab().toImage();
+        const QImage shot = window.screenshot();
         if (!shot.save(QString::fromStdString(o.screenshot)))
           std::cerr << "cannot write " << o.screenshot << "\n";
       }

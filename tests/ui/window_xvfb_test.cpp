@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 #include <QApplication>
-#include <QPainter>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -43,16 +42,6 @@ PixelStats pixelStats(const QImage& image) {
           std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n)))};
 }
 
-/// The window as the operator sees it: widgets plus the GL view's own frame buffer.
-QImage windowScreenshot(MainWindow& window) {
-  QImage shot = window.grab().toImage().convertToFormat(QImage::Format_RGB32);
-  CraneView3D* view = window.view3d();
-  QPainter p(&shot);
-  const QPoint at = view->mapTo(&window, QPoint(0, 0)) * window.devicePixelRatioF();
-  p.drawImage(at, view->grabFramebuffer());
-  return shot;
-}
-
 TEST(MainWindowUnderXvfb, RunsAMoveOnTheSimulatorAndShowsIt) {
   if (QGuiApplication::platformName() != "xcb") GTEST_SKIP() << "needs a real X server (xvfb-run)";
   QTemporaryDir dir;
@@ -69,7 +58,7 @@ TEST(MainWindowUnderXvfb, RunsAMoveOnTheSimulatorAndShowsIt) {
   window.tuningPanel()->requestMove();  // shipped targets: x 0.3 m, theta 135 deg
   QTest::qWait(4000);
 
-  const QImage shot = windowScreenshot(window);
+  const QImage shot = window.screenshot();
   ASSERT_TRUE(shot.save(QString(CRANELAB_TEST_OUTPUT_DIR) + "/cranelab-window.png"));
 
   const PixelStats view = pixelStats(window.view3d()->grabFramebuffer());

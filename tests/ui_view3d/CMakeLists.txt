@@ -1,12 +1,13 @@
-# Tests of the 3-D crane view (ui/view3d). The rendering cases need a real X server: a
-# QOpenGLWidget segfaults on the offscreen platform. So ctest runs the executable under
+# Tests of the 3-D crane view (ui/view3d). The rendering cases need a real X server: GL
+# windows do not work on the offscreen platform. So ctest runs the executable under
 # xvfb-run; the rendering cases QSKIP on "offscreen"/"minimal", the geometry cases run anywhere.
-# The screenshots land in this folder of the build tree: view3d.png, view3d-rotated.png.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Test Widgets)
+# The screenshots land in this folder of the build tree: view3d.png, view3d-rotated.png,
+# view3d-reparented.png, view3d-screen.png.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Test Widgets OpenGL)
 find_program(XVFB_RUN xvfb-run)
 
 add_executable(ui_view3d_tests crane_view_3d_test.cpp)
-target_link_libraries(ui_view3d_tests PRIVATE cranelab_ui_view3d Qt6::Test Qt6::Widgets)
+target_link_libraries(ui_view3d_tests PRIVATE cranelab_ui_view3d Qt6::Test Qt6::Widgets Qt6::OpenGL)
 target_compile_definitions(ui_view3d_tests PRIVATE
   CRANELAB_VIEW3D_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 

@@ -1,19 +1,26 @@
 // Tests of the 3-D crane view: its geometry against docs/model.md (no GL), and rendering under
 // a real X server (xvfb-run): the image is not blank, it changes when the jib slews, the mouse
-// orbits the camera and resetView() brings it back, the timer drives the frame rate, and the view
-// survives a new GL context (re-parenting) with its multisampling.
+// orbits the camera and resetView() brings it back, the timer drives the frame rate, the view
+// survives re-parenting into another top-level window with its multisampling, and a screen grab
+// of the top-level window (QScreen::grabWindow) shows the native GL child window's pixels.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
+#include <QAction>
 #include <QApplication>
 #include <QGuiApplication>
 #include <QHash>
 #include <QImage>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
+#include <QOpenGLWindow>
+#include <QPixmap>
+#include <QScreen>
 #include <QTest>
 #include <QTimer>
+#include <QToolTip>
+#include <QVBoxLayout>
 #include <QWidget>
 
 #include "view3d/crane_pose.h"
@@ -107,7 +114,7 @@ bool glPlatformAvailable() {
 // QSKIP returns from the test function, so this must be a macro.
 #define SKIP_WITHOUT_GL()                                                            \
   do {                                                                               \
-    if (!glPlatformAvailable()) QSKIP("QOpenGLWidget needs an X server (xvfb-run)"); \
+    if (!glPlatformAvailable()) QSKIP("OpenGL windows need an X server (xvfb-run)"); \
   } while (false)
 
 QString outputPath(const char* name) {
@@ -116,12 +123,13 @@ QString outputPath(const char* name) {
 
 // The sample count of the framebuffer the view renders into.
 int framebufferSamples(CraneView3D& view) {
-  view.makeCurrent();
-  QOpenGLFunctions* gl = view.context()->functions();
-  gl->glBindFramebuffer(GL_FRAMEBUFFER, view.defaultFramebufferObject());
+  QOpenGLWindow* window = view.renderWindow();
+  window->makeCurrent();
+  QOpenGLFunctions* gl = window->context()->functions();
+  gl->glBindFramebuffer(GL_FRAMEBUFFER, window->defaultFramebufferObject());
   GLint samples = -1;
   gl->glGetIntegerv(GL_SAMPLES, &samples);
-  view.doneCurrent();
+  window->doneCurrent();
   return samples;
 }
 
@@ -154,7 +162,10 @@ class CraneView3DTest : public QObject {
   void rendersRecognisableCraneAndFollowsTheJib();
   void mouseOrbitsAndResetViewReturns();
   void redrawsAtTheFrameRate();
-  void survivesANewGlContext();
+  void updateRendersWithoutItsOwnTimer();
+  void toolTipAndWindowShortcutsReachThroughTheGlWindow();
+  void survivesReparenting();
+  void screenGrabOfTheTopLevelShowsTheView();
 };
 
 void CraneView3DTest::poseMatchesModelGeometry() {
@@ -237,9 +248,11 @@ void CraneView3DTest::mouseOrbitsAndResetViewReturns() {
   QVERIFY(QTest::qWaitForWindowExposed(&view));
   const QImage home = view.grabFramebuffer();
 
-  QTest::mousePress(&view, Qt::LeftButton, {}, QPoint(400, 300));
-  for (int i = 1; i <= 10; ++i) QTest::mouseMove(&view, QPoint(400 + 20 * i, 300));
-  QTest::mouseRelease(&view, Qt::LeftButton, {}, QPoint(600, 300));
+  // The mouse reaches the native GL window, not the host widget: drive it as the X server would.
+  QWindow* window = view.renderWindow();
+  QTest::mousePress(window, Qt::LeftButton, {}, QPoint(400, 300));
+  for (int i = 1; i <= 10; ++i) QTest::mouseMove(window, QPoint(400 + 20 * i, 300));
+  QTest::mouseRelease(window, Qt::LeftButton, {}, QPoint(600, 300));
   const QImage orbited = view.grabFramebuffer();
   const double orbit_change = changedFraction(home, orbited);
   qInfo("a 200 px left drag changed %.2f %% of the pixels", 100.0 * orbit_change);
@@ -273,7 +286,66 @@ void CraneView3DTest::redrawsAtTheFrameRate() {
   QVERIFY2(fps < 75.0, "more frames than the 60 Hz timer asks for");
 }
 
-void CraneView3DTest::survivesANewGlContext() {
+// The main window's way: no timer of the view's own, update() once per frame of its own clock.
+void CraneView3DTest::updateRendersWithoutItsOwnTimer() {
+  SKIP_WITHOUT_GL();
+  CraneView3D view;
+  view.setFrameRate(0);
+  view.resize(800, 600);
+  view.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&view));
+  QTest::qWait(1100);  // the frames of the expose leave the one-second window
+  QVERIFY2(view.measuredFps() < 3.0, "frames without a timer and without update()");
+  double t = 0.0;
+  QTimer frame_clock;
+  frame_clock.setTimerType(Qt::PreciseTimer);
+  QObject::connect(&frame_clock, &QTimer::timeout, &view, [&] {
+    t += 1.0 / 30.0;
+    view.setCraneState(Vec4(0.3, 0.5 * t, 0.1 * std::sin(4.4 * t), 0.0), t);
+    view.update();  // CraneView3D::update(): a frame of the GL window
+    view.update();  // coalesced with the previous one
+  });
+  frame_clock.start(33);
+  QTest::qWait(2000);
+  const double fps = view.measuredFps();
+  qInfo("measuredFps with update() at 30 Hz, twice per tick: %.1f", fps);
+  QVERIFY2(fps > 15.0, "update() does not render the GL window");
+  QVERIFY2(fps < 40.0, "two update() calls in a row rendered two frames");
+}
+
+// The GL window is a native child window: the host widget's tool tip and the top-level
+// window's shortcuts (the main window's Ctrl+R resets the view) must still work over it.
+void CraneView3DTest::toolTipAndWindowShortcutsReachThroughTheGlWindow() {
+  SKIP_WITHOUT_GL();
+  QWidget top;
+  auto* layout = new QVBoxLayout(&top);
+  auto* view = new CraneView3D;
+  view->setToolTip(QStringLiteral("Drag: orbit"));
+  layout->addWidget(view);
+  int shortcut_hits = 0;
+  auto* reset = new QAction(&top);
+  reset->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+  QObject::connect(reset, &QAction::triggered, &top, [&] { ++shortcut_hits; });
+  top.addAction(reset);
+  top.resize(640, 480);
+  top.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&top));
+
+  QWindow* window = view->renderWindow();
+  QTest::mouseMove(window, QPoint(100, 100));
+  QTest::mouseMove(window, QPoint(120, 110));
+  QTRY_VERIFY_WITH_TIMEOUT(QToolTip::isVisible(), 3000);
+  QCOMPARE(QToolTip::text(), QStringLiteral("Drag: orbit"));
+  QTest::mouseClick(window, Qt::LeftButton, {}, QPoint(120, 110));
+  QTRY_VERIFY(!QToolTip::isVisible());
+
+  window->requestActivate();
+  QTRY_COMPARE(QGuiApplication::focusWindow(), window);
+  QTest::keyClick(window, Qt::Key_R, Qt::ControlModifier);
+  QCOMPARE(shortcut_hits, 1);
+}
+
+void CraneView3DTest::survivesReparenting() {
   SKIP_WITHOUT_GL();
   QWidget first;
   first.resize(640, 480);
@@ -285,8 +357,10 @@ void CraneView3DTest::survivesANewGlContext() {
   QTest::qWait(100);
   VERIFY_NOT_BLANK(view->grabFramebuffer());
   const int samples = framebufferSamples(*view);
+  const QOpenGLContext* context = view->renderWindow()->context();
 
-  // A new top-level window: Qt destroys the view's context and calls initializeGL again.
+  // A new top-level window: the native GL window moves under it (XReparentWindow). A
+  // QOpenGLWindow keeps its context; were it replaced, the view would rebuild its viewer.
   QWidget second;
   second.resize(640, 480);
   view->setParent(&second);
@@ -298,8 +372,46 @@ void CraneView3DTest::survivesANewGlContext() {
   const QImage image = view->grabFramebuffer();
   QVERIFY(image.save(outputPath("view3d-reparented.png")));
   VERIFY_NOT_BLANK(image);
-  // Qt 6.4 drops the sample count when it re-creates the context; the view asks again.
+  qInfo("context kept across re-parenting: %s, samples %d",
+        view->renderWindow()->context() == context ? "yes" : "no", samples);
   QCOMPARE(framebufferSamples(*view), samples);
+  // And back again, then the host window goes away first: the view must tear down cleanly.
+  view->setParent(&first);
+  view->show();
+  QTest::qWait(100);
+  VERIFY_NOT_BLANK(view->grabFramebuffer());
+}
+
+void CraneView3DTest::screenGrabOfTheTopLevelShowsTheView() {
+  SKIP_WITHOUT_GL();
+  // A top-level window like the main one: raster widgets around the native GL child window.
+  QWidget top;
+  auto* layout = new QVBoxLayout(&top);
+  auto* above = new QWidget;
+  above->setFixedHeight(60);
+  above->setAutoFillBackground(true);
+  layout->addWidget(above);
+  auto* view = new CraneView3D;
+  view->setCraneState(Vec4(0.3, 45 * kDeg, 0.0, 0.0), 0.0);
+  layout->addWidget(view, 1);
+  top.resize(800, 660);
+  top.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&top));
+  QTest::qWait(200);
+
+  // What the X server shows (a real screenshot) includes the GL child window's pixels.
+  const QImage screen = top.screen()->grabWindow(top.winId()).toImage();
+  QVERIFY(screen.save(outputPath("view3d-screen.png")));
+  const double ratio = screen.devicePixelRatio();
+  const QRect area(view->mapTo(&top, QPoint(0, 0)) * ratio, view->size() * ratio);
+  const QImage shown = screen.copy(area);
+  VERIFY_NOT_BLANK(shown);
+  // It is the frame the view renders (up to the crane's next frame: the crane does not move).
+  const QImage frame = view->grabFramebuffer();
+  QCOMPARE(frame.size(), shown.size());
+  const double differs = changedFraction(frame, shown);
+  qInfo("screen grab vs framebuffer: %.2f %% of the pixels differ", 100.0 * differs);
+  QVERIFY2(differs < 0.01, "the screen does not show what the view rendered");
 }
 
 int main(int argc, char** argv) {

@@ -1,4 +1,5 @@
-# cranelab_ui_view3d: the OpenSceneGraph 3-D view of the crane (CraneView3D, a QOpenGLWidget).
+# cranelab_ui_view3d: the OpenSceneGraph 3-D view of the crane (CraneView3D: a QWidget hosting a
+# QOpenGLWindow).
 # OSG stays private: the public header crane_view_3d.h includes no OSG header (pimpl), so the
 # main window that includes it does not pay the ~4 s per translation unit of <osgViewer/Viewer>.
 find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgViewer osgGA osgDB osgUtil)
@@ -21,5 +22,5 @@ add_library(cranelab_ui_view3d STATIC
 # Consumers include "view3d/crane_view_3d.h".
 target_include_directories(cranelab_ui_view3d PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(cranelab_ui_view3d
-  PUBLIC cranelab_core Qt6::Widgets Qt6::OpenGLWidgets
+  PUBLIC cranelab_core Qt6::Widgets
   PRIVATE cranelab_osg Qt6::OpenGL)

@@ -4,11 +4,16 @@
 #include <cmath>
 
 #include <QCoreApplication>
+#include <QEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
 #include <QOpenGLFunctions>
+#include <QOpenGLWindow>
 #include <QSurfaceFormat>
 #include <QTimer>
+#include <QToolTip>
+#include <QVBoxLayout>
 #include <QWheelEvent>
 #include <QtGlobal>
 
@@ -26,6 +31,9 @@ namespace {
 
 constexpr double kFieldOfView_deg = 30.0;
 constexpr double kDefaultCableLength_m = 0.5;
+// How long the mouse rests over the view before its tool tip shows (a QWindow gets no
+// QEvent::ToolTip, so the view shows the host widget's tool tip itself).
+constexpr int kToolTipDelay_ms = 700;
 
 // Qt's buttons in OSG's numbering (1 left, 2 middle, 3 right); 0 for buttons OSG ignores.
 unsigned int osgButton(Qt::MouseButton button) {
@@ -53,12 +61,22 @@ osg::ref_ptr<osgGA::TrackballManipulator> makeManipulator() {
 }  // namespace
 
 struct CraneView3D::Impl {
+  class GlWindow;
+
+  explicit Impl(CraneView3D* owner) : view(owner) {}
+
+  CraneView3D* view;
+  // Owned by the window container (a child widget of the view), which deletes it.
+  GlWindow* gl_window = nullptr;
+  QWidget* container = nullptr;
+
   view3d::CraneScene scene;  // needs no context: it survives the viewer
-  // Kept across GL contexts too, so that re-parenting the widget keeps the user's camera.
+  // Kept across GL contexts too, so that a new context keeps the user's camera.
   osg::ref_ptr<osgGA::TrackballManipulator> manipulator = makeManipulator();
   osg::ref_ptr<osgViewer::Viewer> viewer;
   osg::ref_ptr<osgViewer::GraphicsWindowEmbedded> window;
   bool manipulator_homed = false;
+  QOpenGLContext* watched_context = nullptr;  // whose aboutToBeDestroyed tears the viewer down
 
   Vec4 q = Vec4::Zero();
   double cable_length_m = kDefaultCableLength_m;
@@ -67,20 +85,105 @@ struct CraneView3D::Impl {
   double target_theta_rad = 0.0;
   view3d::PayloadTrail trail;
   bool scene_dirty = true;
-
-  // Samples of the framebuffer Qt gave us, asked for again when Qt re-creates the context
-  // (see CraneView3D::event).
-  int framebuffer_samples = 0;
+  bool render_posted = false;  // a renderNow() is queued
 
   QTimer timer;
   int frame_rate_hz = 0;
   view3d::FrameRateCounter frames;
 
+  // Called by the GL window, with its context current.
+  void initializeGL();
+  void resizeGL(int w, int h);
+  void paintGL();
+  void teardownViewer();
+
   void createViewer(int width_px, int height_px);
   void resize(int width_px, int height_px);
   void setProjection(int width_px, int height_px);
   void applyStateToScene();
+  void renderFrame();
+  void renderNow();
   osgGA::EventQueue* eventQueue() const { return window ? window->getEventQueue() : nullptr; }
+};
+
+// The native window OSG renders into. It renders straight into the window surface (NoPartialUpdate:
+// no extra FBO, no blit), and keeps its context for its whole life, also when the container is
+// re-parented into another top-level window.
+class CraneView3D::Impl::GlWindow final : public QOpenGLWindow {
+ public:
+  explicit GlWindow(Impl* impl) : QOpenGLWindow(QOpenGLWindow::NoPartialUpdate), impl_(impl) {
+    tool_tip_timer_.setSingleShot(true);
+    tool_tip_timer_.setInterval(kToolTipDelay_ms);
+    QObject::connect(&tool_tip_timer_, &QTimer::timeout, this, [this] { showToolTip(); });
+  }
+  ~GlWindow() override {
+    // Release OSG's GL objects while the context exists (~QOpenGLWindow makes it current too late
+    // for objects the subclass owns). Normally ~CraneView3D has done it already.
+    impl_->teardownViewer();
+  }
+  GlWindow(const GlWindow&) = delete;
+  GlWindow& operator=(const GlWindow&) = delete;
+
+ protected:
+  void initializeGL() override { impl_->initializeGL(); }
+  void resizeGL(int w, int h) override { impl_->resizeGL(w, h); }
+  void paintGL() override { impl_->paintGL(); }
+
+  void mousePressEvent(QMouseEvent* event) override {
+    hideToolTip();
+    const QPointF p = event->position() * devicePixelRatio();
+    if (auto* queue = impl_->eventQueue()) {
+      queue->mouseButtonPress(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                              osgButton(event->button()));
+    }
+  }
+  void mouseReleaseEvent(QMouseEvent* event) override {
+    const QPointF p = event->position() * devicePixelRatio();
+    if (auto* queue = impl_->eventQueue()) {
+      queue->mouseButtonRelease(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                osgButton(event->button()));
+    }
+  }
+  void mouseMoveEvent(QMouseEvent* event) override {
+    // A QWindow sees every motion, with or without a button down.
+    if (event->buttons() == Qt::NoButton) {
+      tool_tip_at_ = event->globalPosition().toPoint();
+      tool_tip_timer_.start();
+    } else {
+      hideToolTip();
+    }
+    const QPointF p = event->position() * devicePixelRatio();
+    if (auto* queue = impl_->eventQueue()) {
+      queue->mouseMotion(static_cast<float>(p.x()), static_cast<float>(p.y()));
+    }
+  }
+  void wheelEvent(QWheelEvent* event) override {
+    hideToolTip();
+    const int delta = event->angleDelta().y();
+    auto* queue = impl_->eventQueue();
+    if (queue == nullptr || delta == 0) return;
+    queue->mouseScroll(delta > 0 ? osgGA::GUIEventAdapter::SCROLL_UP
+                                 : osgGA::GUIEventAdapter::SCROLL_DOWN);
+  }
+  bool event(QEvent* event) override {
+    if (event->type() == QEvent::Leave) hideToolTip();
+    return QOpenGLWindow::event(event);
+  }
+
+ private:
+  // The mouse rested at tool_tip_at_ (a Leave stops the timer, so it is still over the view).
+  void showToolTip() {
+    const QString tip = impl_->view->toolTip();
+    if (!tip.isEmpty()) QToolTip::showText(tool_tip_at_, tip, impl_->view);
+  }
+  void hideToolTip() {
+    tool_tip_timer_.stop();
+    if (QToolTip::isVisible()) QToolTip::hideText();
+  }
+
+  Impl* impl_;
+  QTimer tool_tip_timer_;
+  QPoint tool_tip_at_;
 };
 
 void CraneView3D::Impl::createViewer(int width_px, int height_px) {
@@ -126,21 +229,98 @@ void CraneView3D::Impl::applyStateToScene() {
   scene_dirty = false;
 }
 
-CraneView3D::CraneView3D(QWidget* parent) : QOpenGLWidget(parent), impl_(new Impl) {
+void CraneView3D::Impl::initializeGL() {
+  const double ratio = gl_window->devicePixelRatio();
+  createViewer(qRound(gl_window->width() * ratio), qRound(gl_window->height() * ratio));
+  // A QOpenGLWindow destroys its context only with itself, but should Qt ever replace it, release
+  // the GL objects while the old context still exists; the next paintGL rebuilds.
+  QOpenGLContext* context = gl_window->context();
+  if (context != watched_context) {
+    watched_context = context;
+    QObject::connect(
+        context, &QOpenGLContext::aboutToBeDestroyed, gl_window,
+        [this] {
+          teardownViewer();
+          watched_context = nullptr;
+        },
+        Qt::DirectConnection);
+  }
+}
+
+void CraneView3D::Impl::resizeGL(int w, int h) {
+  const double ratio = gl_window->devicePixelRatio();
+  resize(qRound(w * ratio), qRound(h * ratio));
+}
+
+void CraneView3D::Impl::renderFrame() {
+  applyStateToScene();
+  // The window surface's framebuffer (0 on X11), bound by OSG after render-to-texture passes.
+  window->setDefaultFboId(gl_window->defaultFramebufferObject());
+  viewer->frame();
+  frames.addFrame(view3d::FrameRateCounter::Clock::now());
+}
+
+void CraneView3D::Impl::renderNow() {
+  render_posted = false;
+  if (!gl_window->isExposed()) return;  // the next expose paints
+  if (!gl_window->isValid()) {
+    gl_window->update();  // Qt's path creates the context
+    return;
+  }
+  gl_window->makeCurrent();
+  if (!viewer) initializeGL();
+  renderFrame();
+  gl_window->context()->swapBuffers(gl_window);
+}
+
+void CraneView3D::Impl::paintGL() {
+  if (!viewer) {
+    // The context was replaced: rebuild the viewer in the current one.
+    initializeGL();
+  }
+  renderFrame();
+}
+
+void CraneView3D::Impl::teardownViewer() {
+  if (!viewer || gl_window == nullptr) return;
+  gl_window->makeCurrent();  // works even when the native window is already gone
+  // close() deletes the scene's GL objects in this context (the embedded window's makeCurrent is
+  // a no-op, hence makeCurrent above), so a later context can reuse the scene.
+  window->close();
+  viewer = nullptr;
+  window = nullptr;
+  gl_window->doneCurrent();
+}
+
+CraneView3D::CraneView3D(QWidget* parent) : QWidget(parent), impl_(new Impl(this)) {
+  impl_->gl_window = new Impl::GlWindow(impl_.get());
+  impl_->container = QWidget::createWindowContainer(impl_->gl_window, this);
+  impl_->container->setObjectName(QStringLiteral("craneView3DContainer"));
+  impl_->container->setMinimumSize(1, 1);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(impl_->container);
+
   impl_->timer.setTimerType(Qt::PreciseTimer);
-  connect(&impl_->timer, &QTimer::timeout, this, qOverload<>(&QWidget::update));
+  connect(&impl_->timer, &QTimer::timeout, this, &CraneView3D::requestRender);
   setFrameRate(60);
 }
 
 CraneView3D::~CraneView3D() {
+  impl_->timer.stop();
   teardownViewer();
-  // ~QOpenGLWidget destroys the context after impl_ is gone: the slot must not run then.
-  if (context() != nullptr) disconnect(context(), nullptr, this, nullptr);
+  // The container deletes the GL window (and with it the context); the window refers to impl_, so
+  // it must go while impl_ still exists, not later in ~QWidget.
+  delete impl_->container;
+  impl_->container = nullptr;
+  impl_->gl_window = nullptr;
 }
 
 void CraneView3D::installDefaultSurfaceFormat(int samples) {
   if (QCoreApplication::instance() != nullptr) {
-    qWarning("CraneView3D::installDefaultSurfaceFormat: call it before the QApplication exists");
+    qWarning(
+        "CraneView3D::installDefaultSurfaceFormat: call it before the "
+        "QApplication exists");
   }
   // Multisampling triples llvmpipe's CPU time per frame: let a benchmark or a software-rendered
   // machine switch it without a rebuild.
@@ -212,6 +392,61 @@ double CraneView3D::measuredFps() const {
   return impl_->frames.fps(view3d::FrameRateCounter::Clock::now());
 }
 
+QImage CraneView3D::grabFramebuffer() {
+  Impl::GlWindow* gl_window = impl_->gl_window;
+  if (gl_window == nullptr || !gl_window->isValid()) return {};
+  gl_window->makeCurrent();
+  if (!impl_->viewer) impl_->initializeGL();
+  // Render into the back buffer and read it before any swap: with NoPartialUpdate the back buffer's
+  // content after a swap is undefined.
+  impl_->renderFrame();
+  const double ratio = gl_window->devicePixelRatio();
+  const int w = qRound(gl_window->width() * ratio);
+  const int h = qRound(gl_window->height() * ratio);
+  QOpenGLFunctions* gl = gl_window->context()->functions();
+  QImage image;
+  if (QOpenGLFramebufferObject::hasOpenGLFramebufferBlit()) {
+    // Resolve through a single-sample FBO: Mesa's glReadPixels on a multisampled window framebuffer
+    // returns one sample per pixel, not the antialiased picture on the screen.
+    QOpenGLFramebufferObject resolved(w, h);
+    const QRect rect(0, 0, w, h);
+    QOpenGLFramebufferObject::blitFramebuffer(&resolved, rect, nullptr, rect, GL_COLOR_BUFFER_BIT,
+                                              GL_NEAREST);
+    image = resolved.toImage();  // top-down already
+  } else {
+    image = QImage(w, h, QImage::Format_RGBA8888);
+    gl->glBindFramebuffer(GL_FRAMEBUFFER, gl_window->defaultFramebufferObject());
+    gl->glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    gl->glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, image.bits());
+    image = image.mirrored();  // GL's rows run bottom-up
+  }
+  // Let the screen show the frame just grabbed too.
+  gl->glBindFramebuffer(GL_FRAMEBUFFER, gl_window->defaultFramebufferObject());
+  if (gl_window->isExposed()) gl_window->context()->swapBuffers(gl_window);
+  gl_window->doneCurrent();
+  // The window's alpha is not transparency.
+  return image.convertToFormat(QImage::Format_RGB32);
+}
+
+QOpenGLWindow* CraneView3D::renderWindow() const {
+  return impl_->gl_window;
+}
+
+void CraneView3D::update() {
+  requestRender();
+}
+
+void CraneView3D::requestRender() {
+  // Not QOpenGLWindow::update(): it paints only after QPlatformWindow's 5 ms update timer, and the
+  // main window's next frame tick often lands before that timer fires, merging two frames into one
+  // (measured: 35-41 3-D frames/s for 56 requests/s). A queued call renders at the next turn of the
+  // event loop, once however often it was requested before.
+  if (impl_->gl_window == nullptr || impl_->render_posted) return;
+  impl_->render_posted = true;
+  QMetaObject::invokeMethod(
+      impl_->gl_window, [impl = impl_.get()] { impl->renderNow(); }, Qt::QueuedConnection);
+}
+
 QSize CraneView3D::sizeHint() const {
   return {800, 600};
 }
@@ -222,90 +457,11 @@ QSize CraneView3D::minimumSizeHint() const {
 
 void CraneView3D::resetView() {
   impl_->manipulator->home(0.0);
-  update();
-}
-
-void CraneView3D::initializeGL() {
-  const double ratio = devicePixelRatioF();
-  impl_->createViewer(qRound(width() * ratio), qRound(height() * ratio));
-  // Re-parenting destroys the context and calls initializeGL again with a new one: release the
-  // GL objects while the old context still exists, then rebuild the viewer here.
-  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &CraneView3D::teardownViewer,
-          Qt::DirectConnection);
-}
-
-void CraneView3D::resizeGL(int w, int h) {
-  const double ratio = devicePixelRatioF();
-  impl_->resize(qRound(w * ratio), qRound(h * ratio));
-  // Qt has just (re)created and bound the widget's framebuffer.
-  GLint samples = 0;
-  context()->functions()->glGetIntegerv(GL_SAMPLES, &samples);
-  impl_->framebuffer_samples = samples;
-}
-
-void CraneView3D::paintGL() {
-  if (!impl_->viewer) return;
-  impl_->applyStateToScene();
-  // QOpenGLWidget renders into its own FBO, whose id can change (resize, multisampling).
-  impl_->window->setDefaultFboId(defaultFramebufferObject());
-  impl_->viewer->frame();
-  impl_->frames.addFrame(view3d::FrameRateCounter::Clock::now());
+  requestRender();
 }
 
 void CraneView3D::teardownViewer() {
-  if (!impl_ || !impl_->viewer) return;
-  makeCurrent();
-  // close() deletes the scene's GL objects in this context (the embedded window's makeCurrent is
-  // a no-op, hence makeCurrent above), so a later context can reuse the scene.
-  impl_->window->close();
-  impl_->viewer = nullptr;
-  impl_->window = nullptr;
-  doneCurrent();
-}
-
-bool CraneView3D::event(QEvent* event) {
-  const bool result = QOpenGLWidget::event(event);
-  // Qt 6.4 clears the sample count of the requested format when it creates the context, so the
-  // context it re-creates after re-parenting would render without multisampling. When the
-  // window change left the view uninitialized (it is hidden until shown again), ask again.
-  if (event->type() == QEvent::WindowChangeInternal && !isValid() &&
-      impl_->framebuffer_samples > 0) {
-    QSurfaceFormat requested = format();
-    requested.setSamples(impl_->framebuffer_samples);
-    setFormat(requested);
-  }
-  return result;
-}
-
-void CraneView3D::mousePressEvent(QMouseEvent* event) {
-  const QPointF p = event->position() * devicePixelRatioF();
-  if (auto* queue = impl_->eventQueue()) {
-    queue->mouseButtonPress(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                            osgButton(event->button()));
-  }
-}
-
-void CraneView3D::mouseReleaseEvent(QMouseEvent* event) {
-  const QPointF p = event->position() * devicePixelRatioF();
-  if (auto* queue = impl_->eventQueue()) {
-    queue->mouseButtonRelease(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                              osgButton(event->button()));
-  }
-}
-
-void CraneView3D::mouseMoveEvent(QMouseEvent* event) {
-  const QPointF p = event->position() * devicePixelRatioF();
-  if (auto* queue = impl_->eventQueue()) {
-    queue->mouseMotion(static_cast<float>(p.x()), static_cast<float>(p.y()));
-  }
-}
-
-void CraneView3D::wheelEvent(QWheelEvent* event) {
-  const int delta = event->angleDelta().y();
-  auto* queue = impl_->eventQueue();
-  if (queue == nullptr || delta == 0) return;
-  queue->mouseScroll(delta > 0 ? osgGA::GUIEventAdapter::SCROLL_UP
-                               : osgGA::GUIEventAdapter::SCROLL_DOWN);
+  if (impl_) impl_->teardownViewer();
 }
 
 }  // namespace cranelab::ui

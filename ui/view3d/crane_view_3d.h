@@ -1,25 +1,34 @@
 #pragma once
-// CraneView3D: the 3-D view of the tower crane (OpenSceneGraph inside a QOpenGLWidget).
+// CraneView3D: the 3-D view of the tower crane (OpenSceneGraph in a native QOpenGLWindow).
 //
 // The main window feeds it the latest sample at frame rate (setCraneState); the view places the
 // jib, trolley, cable and payload exactly as in docs/model.md, draws the payload's recent trail
 // and a marker at the target. Orbit with the left mouse button, pan with the middle one, zoom
 // with the right one or the wheel; resetView() returns to the default camera.
 //
+// CraneView3D is a plain QWidget hosting a QOpenGLWindow through QWidget::createWindowContainer:
+// GL draws only the view's own pixels, and the rest of the top-level window stays on Qt's
+// raster backing store. (A QOpenGLWidget instead makes Qt compose the whole top-level window
+// through GL on every frame, which with software GL costs more than the 3-D scene itself.)
+// Consequences of the native child window:
+// - QWidget::grab() of an ancestor does not contain the 3-D pixels: use grabFramebuffer(), or
+//   QScreen::grabWindow(topLevel->winId()), which reads the X server's screen and does.
+// - Mouse events go to the GL window (renderWindow()), not to this widget.
+//
 // OpenSceneGraph stays behind the pimpl: including this header costs Qt Widgets and Eigen/Core,
 // not <osgViewer/Viewer>.
 #include <memory>
 
-#include <QOpenGLWidget>
+#include <QImage>
+#include <QWidget>
 
 #include "dynamics/types.h"
 
-class QMouseEvent;
-class QWheelEvent;
+class QOpenGLWindow;
 
 namespace cranelab::ui {
 
-class CraneView3D : public QOpenGLWidget {
+class CraneView3D : public QWidget {
   Q_OBJECT
 
  public:
@@ -47,11 +56,25 @@ class CraneView3D : public QOpenGLWidget {
   void setTrailSeconds(double seconds);
   void clearTrail();
   /// Redraw rate in Hz (default 60); 0 stops the timer (the view then redraws only when Qt
-  /// asks it to, e.g. on resize).
+  /// asks it to, e.g. on expose or resize, or when update()/requestRender() is called).
   void setFrameRate(int hz);
   int frameRate() const;
   /// Frames actually rendered during the last second.
   double measuredFps() const;
+
+  /// Renders a frame now and returns it (the GL window's pixels, in device pixels); a null
+  /// image while the view has never been exposed.
+  QImage grabFramebuffer();
+  /// The native GL window that shows the scene and receives the mouse (for tests and tools).
+  QOpenGLWindow* renderWindow() const;
+
+  /// Renders a frame of the GL window at the next turn of the event loop (coalesced: several
+  /// calls before it renders give one frame). Hides QWidget::update(), which would repaint only
+  /// this (empty) host widget, so callers holding a CraneView3D* keep writing view->update().
+  /// Through a QWidget* it is QWidget::update() again; the QRect/QRegion overloads stay
+  /// QWidget's.
+  using QWidget::update;
+  void update();
 
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
@@ -59,16 +82,8 @@ class CraneView3D : public QOpenGLWidget {
  public slots:
   /// Back to the default camera.
   void resetView();
-
- protected:
-  void initializeGL() override;
-  void resizeGL(int w, int h) override;
-  void paintGL() override;
-  void mousePressEvent(QMouseEvent* event) override;
-  void mouseReleaseEvent(QMouseEvent* event) override;
-  void mouseMoveEvent(QMouseEvent* event) override;
-  void wheelEvent(QWheelEvent* event) override;
-  bool event(QEvent* event) override;
+  /// Same as update(): schedules a frame of the GL window.
+  void requestRender();
 
  private:
   void teardownViewer();
