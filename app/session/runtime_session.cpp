@@ -124,7 +124,7 @@ void RuntimeSession::emergencyStop() {
 void RuntimeSession::setParameters(const RuntimeParameters& p) {
   parameters_ = p;
   if (!loop_) return;
-  loop_->setParameters(p);
+  if (loop_->setParameters(p) == 0) return;  // refused by the loop: nothing changed
   recorder_.note(loop_->status().t_s, "parameters", output::runtimeParametersToJson(p));
 }
 

@@ -24,8 +24,8 @@ std::string_view controllerTypeName(ControllerType type);
 /// The shipped, independently checked gain sets (resources/gains/*.json hold the same values).
 SlidingGains defaultGains(ControllerType type);
 
-/// Empty string when the gains are usable (finite; l1, l3, alpha, K >= 0;
-/// l2 > 0 for the reaching-free ISMC), else the offending field and the expected form.
+/// Empty string when the gains are usable (finite and >= 0), else the offending field and
+/// the expected form. (The reaching-free ISMC also needs l2 > 0; its callers check that.)
 const char* validateGains(const SlidingGains& g);
 
 }  // namespace cranelab

@@ -1,7 +1,8 @@
 #pragma once
 // What the GUI may do with the runtime: the only way in from ui/ (implemented in app/,
-// which knows the hal backends). Every call returns at once; none blocks on the loop
-// or on I/O. drainTelemetry() has one caller, the GUI thread, at frame rate.
+// which knows the hal backends). Every call returns at once, except connecting (a serial
+// handshake, bounded at 0.5 s) and disconnecting (the stop ramp, bounded at 0.8 s); none
+// blocks on the loop. drainTelemetry() has one caller, the GUI thread, at frame rate.
 #include <string>
 #include <vector>
 
