@@ -23,7 +23,7 @@ void EmulatedDevice::receive(const protocol::Frame& frame, std::uint64_t now_us,
         using F = std::decay_t<decltype(f)>;
         if constexpr (std::is_same_v<F, protocol::HelloFrame>) onHello(f, now_us, replies);
         if constexpr (std::is_same_v<F, protocol::CommandFrame>) onCommand(f, now_us, replies);
-        if constexpr (std::is_same_v<F, protocol::HeartbeatFrame>) ++counters_.heartbeats;
+        if constexpr (std::is_same_v<F, protocol::HeartbeatFrame>) onHeartbeat(f, now_us, replies);
         // A device ignores the frames only it sends (HelloAck, Sensor, Fault).
       },
       frame);
@@ -68,6 +68,17 @@ void EmulatedDevice::onCommand(const protocol::CommandFrame& command, std::uint6
   last_command_us_ = now_us;
   since_command_us_ = 0;
   tripped_ = false;
+}
+
+void EmulatedDevice::onHeartbeat(const protocol::HeartbeatFrame& heartbeat, std::uint64_t now_us,
+                                 std::vector<protocol::Frame>* replies) {
+  ++counters_.heartbeats;
+  // The link probe (docs/serial-protocol.md 4.5): the host's sequence comes back so it
+  // can match the echo to its probe, with this device's time of arrival. Only when
+  // linked: a device sends nothing before a handshake or after a version mismatch.
+  if (!linked_) return;
+  ++counters_.heartbeats_echoed;
+  replies->push_back(protocol::HeartbeatFrame{heartbeat.sequence, now_us});
 }
 
 void EmulatedDevice::runWatchdog(std::uint64_t now_us, std::vector<protocol::Frame>* replies) {

@@ -1,7 +1,8 @@
 #pragma once
 // The device side of the serial protocol (docs/serial-protocol.md): handshake,
-// command application, the 50 ms command watchdog, fault reports, and the
-// simulated crane (cranelab::Plant in PWM mode) behind quantised encoders.
+// command application, the 50 ms command watchdog, fault reports, the heartbeat
+// echo (link probe), and the simulated crane (cranelab::Plant in PWM mode) behind
+// quantised encoders.
 // Pure logic: the caller moves the bytes and keeps the time.
 #include <array>
 #include <cstdint>
@@ -33,6 +34,7 @@ struct DeviceCounters {
   std::uint64_t commands_lost = 0;      ///< gaps in the command sequence
   std::uint64_t commands_repeated = 0;  ///< ignored repeats
   std::uint64_t heartbeats = 0;
+  std::uint64_t heartbeats_echoed = 0;  ///< link probes answered (docs/serial-protocol.md 4.5)
   std::uint64_t watchdog_trips = 0;
   std::uint64_t faults_sent = 0;
 };
@@ -63,6 +65,8 @@ class EmulatedDevice {
                std::vector<protocol::Frame>* replies);
   void onCommand(const protocol::CommandFrame& command, std::uint64_t now_us,
                  std::vector<protocol::Frame>* replies);
+  void onHeartbeat(const protocol::HeartbeatFrame& heartbeat, std::uint64_t now_us,
+                   std::vector<protocol::Frame>* replies);
   std::uint32_t flags() const;
   void runWatchdog(std::uint64_t now_us, std::vector<protocol::Frame>* replies);
   /// Appends a fault unless the same code was sent less than 100 ms ago.

@@ -1,5 +1,6 @@
 #include "emulator_loop.h"
 
+#include <poll.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -44,25 +45,62 @@ EmulatorLoop::EmulatorLoop(const EmulatorOptions& options, PseudoTerminal* pty)
 
 ExitReason EmulatorLoop::run(const volatile std::sig_atomic_t& stop) {
   start_ns_ = monotonicNs();
-  std::int64_t next = start_ns_;
+  next_tick_ns_ = start_ns_;
   for (;;) {
     const std::int64_t now = monotonicNs();
     t_exit_s_ = static_cast<double>(now - start_ns_) * 1e-9;
     if (stop) return ExitReason::kSignal;
     if (const auto reason = due(t_exit_s_)) return *reason;
-    const auto now_us = static_cast<std::uint64_t>((now - start_ns_) / 1000);
-    if (!readInput(now_us)) return ExitReason::kIoError;
-    tick(now_us);
-    next += kPeriodNs;
-    const std::int64_t late = monotonicNs() - next;
-    counters_.max_late_us = std::max(counters_.max_late_us, late / 1000);
-    if (late > kMaxLateNs) {  // starved: restart the schedule, no burst
-      next = monotonicNs();
-      ++counters_.overruns;
-    }
-    const timespec deadline = toTimespec(next);
-    ::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &deadline, nullptr);  // EINTR: re-check stop
+    if (now >= next_tick_ns_ && !runTick(now)) return ExitReason::kIoError;
+    if (!awaitInputOrTick()) return ExitReason::kIoError;
   }
+}
+
+bool EmulatorLoop::runTick(std::int64_t now_ns) {
+  // Bytes that came in since the wake-up are handled before the tick, as before.
+  if (!readInput()) return false;
+  stream_restarted_ = false;  // this tick sends the first frame of a restarted stream
+  tick(deviceTimeUs(now_ns));
+  next_tick_ns_ += kPeriodNs;
+  const std::int64_t late = monotonicNs() - next_tick_ns_;
+  counters_.max_late_us = std::max(counters_.max_late_us, late / 1000);
+  if (late > kMaxLateNs) {  // starved: restart the schedule, no burst
+    next_tick_ns_ = monotonicNs();
+    ++counters_.overruns;
+  }
+  return true;
+}
+
+bool EmulatorLoop::awaitInputOrTick() {
+  // ppoll, not poll: its timeout has nanosecond resolution, poll's only whole
+  // milliseconds, which would cost up to a tick. A tick already due gives a zero
+  // timeout (catching up after a stall, as the absolute sleep did before).
+  const std::int64_t wait_ns = std::max<std::int64_t>(0, next_tick_ns_ - monotonicNs());
+  const timespec timeout = toTimespec(wait_ns);
+  pollfd fd{pty_->master(), POLLIN, 0};
+  const int ready = ::ppoll(&fd, 1, &timeout, nullptr);
+  if (ready <= 0) return true;  // the tick is due, or EINTR: the caller re-checks stop
+  if ((fd.revents & POLLIN) == 0) {
+    // POLLHUP/POLLERR without data would wake ppoll at once, again and again: sleep
+    // to the tick as before, whose read reports an error if the pty has one.
+    const timespec deadline = toTimespec(next_tick_ns_);
+    ::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &deadline, nullptr);
+    return true;
+  }
+  if (!readInput()) return false;
+  if (stream_restarted_) {
+    // A handshake restarts the 1 ms schedule too: tick now, so that sensor frame 0 goes
+    // out in the same write as the HelloAck, as when Hellos were read at a tick (a host
+    // may count on fresh data as soon as it is linked).
+    next_tick_ns_ = monotonicNs();
+    return true;
+  }
+  flushOutput(deviceTimeUs(monotonicNs()));  // the answers go out now, not at the next tick
+  return true;
+}
+
+std::uint64_t EmulatorLoop::deviceTimeUs(std::int64_t monotonic_ns) const {
+  return static_cast<std::uint64_t>((monotonic_ns - start_ns_) / 1000);
 }
 
 std::optional<ExitReason> EmulatorLoop::due(double t_s) {
@@ -84,7 +122,7 @@ void EmulatorLoop::tick(std::uint64_t now_us) {
   flushOutput(now_us);
 }
 
-bool EmulatorLoop::readInput(std::uint64_t now_us) {
+bool EmulatorLoop::readInput() {
   std::uint8_t buffer[4096];
   for (;;) {
     const ssize_t n = ::read(pty_->master(), buffer, sizeof buffer);
@@ -93,7 +131,10 @@ bool EmulatorLoop::readInput(std::uint64_t now_us) {
       io_error_ = std::string("read from the pty master failed: ") + std::strerror(errno);
       return false;
     }
-    decode(std::span<const std::uint8_t>(buffer, static_cast<std::size_t>(n)), now_us);
+    // Stamped when read, not when the tick began: a heartbeat echo carries the time
+    // the device saw the probe, even if this process was descheduled in between.
+    decode(std::span<const std::uint8_t>(buffer, static_cast<std::size_t>(n)),
+           deviceTimeUs(monotonicNs()));
   }
 }
 
@@ -106,6 +147,8 @@ void EmulatorLoop::decode(std::span<const std::uint8_t> input, std::uint64_t now
     if (decoder_.stats().unknown_types != unknown_before)
       device_.receiveUnknownType(decoder_.stats().last_unknown_type, now_us, &replies_);
     if (complete) device_.receive(frame, now_us, &replies_);
+    if (complete && std::holds_alternative<protocol::HelloFrame>(frame) && device_.linked())
+      stream_restarted_ = true;
     for (const auto& reply : replies_) emit(reply, now_us);
     if (!complete) return;
   }
@@ -158,6 +201,7 @@ std::string EmulatorLoop::summaryJson(ExitReason reason) const {
      << ",\"other_sent\":" << counters_.other_sent << ",\"hellos\":" << d.hellos
      << ",\"commands_applied\":" << d.commands_applied << ",\"commands_lost\":" << d.commands_lost
      << ",\"commands_repeated\":" << d.commands_repeated << ",\"heartbeats\":" << d.heartbeats
+     << ",\"heartbeats_echoed\":" << d.heartbeats_echoed
      << ",\"host_frames_received\":" << rx.frames << ",\"host_frames_corrupted\":" << rx.corrupted
      << ",\"watchdog_trips\":" << d.watchdog_trips << ",\"faults_sent\":" << d.faults_sent
      << ",\"overruns\":" << counters_.overruns << ",\"max_late_us\":" << counters_.max_late_us

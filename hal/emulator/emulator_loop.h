@@ -1,8 +1,11 @@
 #pragma once
-// The emulator's 1 kHz loop: reads the host's bytes from the pty master, runs the
-// emulated device one tick, sends its frames through the fault injector and the
-// delay line, and sleeps to the next absolute 1 ms deadline (clock_nanosleep with
-// TIMER_ABSTIME, so the period does not drift with the work done in a tick).
+// The emulator's 1 kHz loop: runs the emulated device one tick per absolute 1 ms
+// deadline (the period does not drift with the work done in a tick) and sends its
+// frames through the fault injector and the delay line. Between ticks it waits in
+// ppoll() on the pty master rather than sleeping, so a frame from the host is
+// handled (a command applied, a heartbeat echoed) as soon as it arrives instead of
+// at the next tick, as a firmware's receive interrupt would. A handshake restarts the
+// schedule, so that the HelloAck and sensor frame 0 still go out together.
 #include <csignal>
 #include <cstdint>
 #include <optional>
@@ -26,7 +29,7 @@ struct LoopCounters {
   std::uint64_t sensor_sent = 0;       ///< handed to the pty (corrupted ones included)
   std::uint64_t sensor_overflow = 0;   ///< not sent: the host does not read (backlog full)
   std::uint64_t sensor_silenced = 0;   ///< not sent: --stop-answering-after
-  std::uint64_t other_sent = 0;        ///< HelloAck and Fault frames
+  std::uint64_t other_sent = 0;        ///< HelloAck, Fault and heartbeat echo frames
   std::uint64_t overruns = 0;          ///< ticks more than 20 ms late (schedule reset)
   std::int64_t max_late_us = 0;        ///< worst lateness of a tick against its deadline
 };
@@ -45,8 +48,16 @@ class EmulatorLoop {
  private:
   /// Returns the exit reason if the loop must end at this time.
   std::optional<ExitReason> due(double t_s);
+  /// Reads what the host sent, runs the device one tick, schedules the next one.
+  /// False on an I/O error.
+  bool runTick(std::int64_t now_ns);
   void tick(std::uint64_t now_us);
-  bool readInput(std::uint64_t now_us);
+  /// Waits until the next tick is due or the host's bytes arrive; handles those.
+  /// False on an I/O error.
+  bool awaitInputOrTick();
+  std::uint64_t deviceTimeUs(std::int64_t monotonic_ns) const;
+  /// Decodes and handles everything the host has sent. False on an I/O error.
+  bool readInput();
   void decode(std::span<const std::uint8_t> input, std::uint64_t now_us);
   void emit(const protocol::Frame& frame, std::uint64_t now_us);
   void flushOutput(std::uint64_t now_us);
@@ -61,8 +72,10 @@ class EmulatorLoop {
   std::vector<protocol::Frame> replies_;
   bool silent_ = false;
   bool realtime_ = false;
+  bool stream_restarted_ = false;  ///< a Hello linked the device: tick at once
   LoopCounters counters_;
   std::int64_t start_ns_ = 0;
+  std::int64_t next_tick_ns_ = 0;  ///< absolute deadline of the next tick (CLOCK_MONOTONIC)
   std::int64_t disconnect_ns_ = 0;
   double t_exit_s_ = 0.0;
   std::string io_error_;

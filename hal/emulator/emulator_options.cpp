@@ -116,8 +116,9 @@ std::string parseEmulatorOptions(int argc, const char* const* argv, EmulatorOpti
 const char* emulatorUsage() {
   return R"(Usage: cranelab-emulator [options]
 Plays the crane's side of the CraneLab serial protocol (docs/serial-protocol.md) on a
-pseudo-terminal at 1 kHz, with the simulated crane behind it. Prints the pty's slave
-path as the first line of stdout, and one JSON line of frame counts on exit.
+pseudo-terminal at 1 kHz, with the simulated crane behind it. Frames from the host are
+handled as they arrive; a host Heartbeat is echoed at once (a link probe). Prints the
+pty's slave path as the first line of stdout, and one JSON line of frame counts on exit.
 
   --drop-fraction F          drop this fraction of sensor frames (0..1, default 0)
   --corrupt-fraction F       damage one byte of this fraction of sensor frames (0..1)

@@ -7,3 +7,14 @@ target_link_libraries(core_bench PRIVATE cranelab_core benchmark::benchmark)
 add_executable(loop_bench loop_bench.cpp)
 target_link_libraries(loop_bench PRIVATE cranelab_hal_sim cranelab_runtime)
 # --- end runtime bench ---
+
+# --- link round-trip bench ---
+# Round trips over cranelab-emulator's pty (plain POSIX, no Qt); needs the hal part.
+if(TARGET cranelab-emulator)
+  add_executable(link_roundtrip_bench link_roundtrip_bench.cpp)
+  target_link_libraries(link_roundtrip_bench PRIVATE cranelab_protocol)
+  target_compile_definitions(link_roundtrip_bench PRIVATE
+    CRANELAB_EMULATOR_PATH="$<TARGET_FILE:cranelab-emulator>")
+  add_dependencies(link_roundtrip_bench cranelab-emulator)
+endif()
+# --- end link round-trip bench ---
