@@ -194,8 +194,8 @@ int runRealTime(const std::vector<std::string>& args, std::ostream& out, std::os
   TelemetrySample last;
   const LoopState end_state = supervise(session, o.duration_s, &last);
   const LoopStatus status = session.status();
-  const LinkCounters counters = session.counters();
-  session.disconnect();  // ramp to zero, drives off, recording closed
+  session.disconnect();                              // ramp to zero, drives off, recording closed
+  const LinkCounters counters = session.counters();  // totals, including the stop ramp
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
 

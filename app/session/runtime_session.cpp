@@ -51,6 +51,7 @@ std::string RuntimeSession::backendName() const {
 
 bool RuntimeSession::launch(std::unique_ptr<HardwareInterface> backend, std::string* error) {
   backend_ = std::move(backend);
+  last_counters_ = {};
   LoopConfig loop_config = config_.loop;
   loop_config.nominal_params = config_.params;
   loop_ = std::make_unique<ControlLoop>(*backend_, loop_config, parameters_);
@@ -93,7 +94,8 @@ void RuntimeSession::disconnect() {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
   }
-  loop_->shutdown();  // drives off at once if the ramp did not finish
+  last_counters_ = backend_->counters();  // after the ramp; cleanup() may clear them
+  loop_->shutdown();                      // drives off at once if the ramp did not finish
   std::vector<TelemetrySample> rest;
   drainTelemetry(&rest);
   finishRecording("disconnected");
@@ -137,7 +139,7 @@ LoopStatus RuntimeSession::status() const {
 }
 
 LinkCounters RuntimeSession::counters() const {
-  return backend_ ? backend_->counters() : LinkCounters{};
+  return backend_ ? backend_->counters() : last_counters_;
 }
 
 std::size_t RuntimeSession::drainTelemetry(std::vector<TelemetrySample>* out) {

@@ -59,6 +59,7 @@ class RuntimeSession final : public ui::RuntimeLink {
   void setParameters(const RuntimeParameters& p) override;
   RuntimeParameters parameters() const override;
   LoopStatus status() const override;
+  /// The backend's link counters; after disconnect(), those it ended with.
   LinkCounters counters() const override;
   std::size_t drainTelemetry(std::vector<TelemetrySample>* out) override;
 
@@ -92,6 +93,7 @@ class RuntimeSession final : public ui::RuntimeLink {
   std::string next_recording_;
   std::string last_recording_;
   long idle_samples_since_run_ = -1;  ///< -1: no run being recorded
+  LinkCounters last_counters_;        ///< of the last backend, after disconnect()
 };
 
 }  // namespace cranelab::app

@@ -20,6 +20,7 @@ DeviceConfig deviceConfig(const EmulatorOptions& options) {
   DeviceConfig config;
   config.plant.model = options.model;
   config.x0_m = options.x0_m;
+  config.watchdog_us = static_cast<std::uint64_t>(options.watchdog_ms) * 1000;
   if (options.protocol_version != 0) config.protocol_version = options.protocol_version;
   return config;
 }

@@ -50,6 +50,11 @@ const std::map<std::string_view, OptionSpec>& specs() {
         [](auto v, auto* o) {
           return parseInt(v, &o->delay_ms) && o->delay_ms >= 0 && o->delay_ms <= 10000;
         }}},
+      {"--watchdog-ms",
+       {"an integer number of milliseconds in [1, 10000]",
+        [](auto v, auto* o) {
+          return parseInt(v, &o->watchdog_ms) && o->watchdog_ms >= 1 && o->watchdog_ms <= 10000;
+        }}},
       {"--disconnect-after",
        {"a positive number of seconds",
         [](auto v, auto* o) { return positiveSeconds(v, &o->disconnect_after_s); }}},
@@ -125,6 +130,7 @@ pty's slave path as the first line of stdout, and one JSON line of frame counts 
   --delay-ms N               delay everything the device sends by N ms (default 0)
   --disconnect-after S       close the pty after S seconds and exit (a pulled cable)
   --stop-answering-after S   after S seconds keep the pty open but send nothing
+  --watchdog-ms N            the command watchdog, ms (default 50, as the protocol says)
   --duration S               exit after S seconds (default: run until SIGINT/SIGTERM)
   --seed N                   seed of the fault injection (default 1)
   --x0 M                     initial trolley position in metres (default 0)

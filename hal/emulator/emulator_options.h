@@ -9,10 +9,11 @@
 namespace cranelab::emulator {
 
 struct EmulatorOptions {
-  double drop_fraction = 0.0;                    ///< of sensor frames, not sent at all
-  double corrupt_fraction = 0.0;                 ///< of sensor frames, sent with one byte damaged
-  int delay_ms = 0;                              ///< added latency of everything the device sends
-  std::optional<double> disconnect_after_s;      ///< close the pty master and exit
+  double drop_fraction = 0.0;                ///< of sensor frames, not sent at all
+  double corrupt_fraction = 0.0;             ///< of sensor frames, sent with one byte damaged
+  int delay_ms = 0;                          ///< added latency of everything the device sends
+  int watchdog_ms = 50;                      ///< the command watchdog (docs/serial-protocol.md 7)
+  std::optional<double> disconnect_after_s;  ///< close the pty master and exit
   std::optional<double> stop_answering_after_s;  ///< keep the pty open, send nothing
   std::optional<double> duration_s;              ///< exit normally after this time
   std::uint64_t seed = 1;
