@@ -1,5 +1,6 @@
-#include <cmath>
 // The paced loop keeps an absolute 1 ms schedule and measures itself.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include <chrono>
