@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "runtime/hardware_interface.h"
+#include "runtime/loop_config.h"
 
 namespace cranelab::test {
 
@@ -67,5 +68,14 @@ class FakeBackend final : public HardwareInterface {
  private:
   std::uint64_t reads_ = 0;
 };
+
+/// A loop that runs `steps` steps back to back (no sleeping), then ends by itself.
+inline LoopConfig freeRun(std::uint64_t steps, LoopObserver* observer = nullptr) {
+  LoopConfig config;
+  config.timing = LoopTiming::kFreeRun;
+  config.max_steps = steps;
+  config.observer = observer;
+  return config;
+}
 
 }  // namespace cranelab::test

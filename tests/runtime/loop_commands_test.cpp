@@ -8,13 +8,7 @@
 namespace cranelab {
 namespace {
 
-LoopConfig freeRun(std::uint64_t steps, LoopObserver* observer = nullptr) {
-  LoopConfig config;
-  config.timing = LoopTiming::kFreeRun;
-  config.max_steps = steps;
-  config.observer = observer;
-  return config;
-}
+using test::freeRun;
 
 TEST(LoopCommands, StartActivatesTheDrivesAndTheControllerDrives) {
   test::FakeBackend backend;  // x = 0.2 m, theta = 1 rad: far from the 0.3 m / 135 deg set-point

@@ -13,13 +13,7 @@
 namespace cranelab {
 namespace {
 
-LoopConfig freeRun(std::uint64_t steps, LoopObserver* observer = nullptr) {
-  LoopConfig config;
-  config.timing = LoopTiming::kFreeRun;
-  config.max_steps = steps;
-  config.observer = observer;
-  return config;
-}
+using test::freeRun;
 
 TEST(LoopFaults, MissingFramesLatchASensorTimeoutWithinTwentyMilliseconds) {
   test::FakeBackend backend;
