@@ -27,7 +27,8 @@ struct MainWindowOptions {
   bool with_3d_view = true;       ///< false where no GL is available (offscreen tests)
   bool connect_simulator = true;  ///< connect to the built-in simulator at start-up
   bool restore_settings = true;   ///< QSettings: layout, last gains, connection
-  int frame_interval_ms = 16;     ///< drain + redraw timer (~60 Hz)
+  int frame_interval_ms =
+      24;  ///< drain + redraw timer (~40 Hz: >= 30 fps and < 60 % of a core with software GL)
 };
 
 class MainWindow : public QMainWindow {

@@ -29,6 +29,7 @@ struct GuiOptions {
   bool no_settings = false;
   bool no_3d = false;
   int loop_priority = 50;
+  int frame_ms = 24;
 };
 
 ui::PresetIo presetIo() {
@@ -77,6 +78,11 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
       [&](const std::string& f, const std::string& v) {
         o.loop_priority = static_cast<int>(cli::parseNumber(f, v, 0, 99, "an integer in [0, 99]"));
       });
+  ap.option("--frame-ms", "N", "redraw interval of plots and 3D view, [10, 100] ms (default 24)",
+            [&](const std::string& f, const std::string& v) {
+              o.frame_ms =
+                  static_cast<int>(cli::parseNumber(f, v, 10, 100, "milliseconds in [10, 100]"));
+            });
   ap.flag("--no-3d", "no 3D view (remote desktops without OpenGL; benchmarks)",
           [&] { o.no_3d = true; });
   ap.flag("--help", "show this help", [&] { throw cli::UsageError{ap.usage()}; });
@@ -114,6 +120,7 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
   ui::MainWindowOptions options;
   options.restore_settings = !o.no_settings;
   options.with_3d_view = !o.no_3d;
+  options.frame_interval_ms = o.frame_ms;
   ui::MainWindow window(session, presetIo(), options);
   window.show();
 
