@@ -7,6 +7,7 @@ add_library(cranelab_core STATIC
   dynamics/lagrange_model.cpp
   dynamics/friction.cpp
   dynamics/forward_dynamics.cpp
+  dynamics/stiction.cpp
   dynamics/actuator.cpp
   control/gains.cpp
   control/reduced_dynamics.cpp

@@ -15,6 +15,7 @@ add_library(cranelab_ui STATIC
   panels/simulator_panel.cpp
   plots/live_plot_panel.cpp
   plots/min_max_decimator.cpp
+  plots/pixel_simplifier.cpp
   plots/qt_charts_time_plot.cpp
   plots/signal_history.cpp
   plots/time_plot.h

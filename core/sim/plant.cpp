@@ -1,6 +1,9 @@
 #include "sim/plant.h"
 
+#include <cmath>
+
 #include "dynamics/forward_dynamics.h"
+#include "dynamics/friction.h"
 #include "sim/rk4.h"
 
 namespace cranelab {
@@ -13,8 +16,41 @@ Vec2 Plant::appliedForce(const HeldInput& in, const Vec2& qd_a) const {
   return actuators_.forceFor(in.duty, qd_a);
 }
 
-Vec4 Plant::acceleration(const CraneState& x, const HeldInput& in) const {
-  return forwardDynamics(*model_, x.q, x.qd, appliedForce(in, actuated(x.qd)), config_.friction);
+Vec4 Plant::acceleration(const CraneState& x, const HeldInput& in, const StuckAxes& stuck) const {
+  const Vec2 u = appliedForce(in, actuated(x.qd));
+  if (!stuck.any()) return forwardDynamics(*model_, x.q, x.qd, u, config_.friction);
+  return heldForwardDynamics(*model_, x.q, x.qd, u, stuck).qdd;
+}
+
+StuckAxes Plant::stuckAxes(const CraneState& start, const CraneState& free_end,
+                           const HeldInput& in) const {
+  StuckAxes stuck;
+  if (!config_.friction) return stuck;
+  for (int i = 0; i < 2; ++i)
+    stuck.held[i] = start.qd[i] == 0.0 || sgn(free_end.qd[i]) != sgn(start.qd[i]);
+  // Hold every candidate whose holding force is within mu; if one exceeds it, release
+  // the one that exceeds it most (it slips) and ask again for the other.
+  while (stuck.any()) {
+    const CraneState rest = atRest(start, stuck);
+    const Vec2 hold =
+        heldForwardDynamics(*model_, rest.q, rest.qd, appliedForce(in, actuated(rest.qd)), stuck)
+            .holding_force;
+    int worst = -1;
+    double worst_ratio = 1.0;
+    for (int i = 0; i < 2; ++i) {
+      const double ratio = std::abs(hold[i]) / coulombLevel(model_->parameters(), i);
+      if (stuck.held[i] && ratio > worst_ratio) worst = i, worst_ratio = ratio;
+    }
+    if (worst < 0) break;
+    stuck.held[worst] = false;
+  }
+  return stuck;
+}
+
+CraneState Plant::atRest(CraneState x, const StuckAxes& stuck) {
+  for (int i = 0; i < 2; ++i)
+    if (stuck.held[i]) x.qd[i] = 0.0;
+  return x;
 }
 
 HeldInput Plant::holdDemand(const Vec2& demand, const CraneState& x) const {
@@ -26,16 +62,21 @@ HeldInput Plant::holdDemand(const Vec2& demand, const CraneState& x) const {
 
 CraneState Plant::step(const CraneState& x, const HeldInput& in, double h) const {
   using Vec8 = Eigen::Matrix<double, 8, 1>;
-  auto f = [&](double, const Vec8& y) {
-    const CraneState s{y.head<4>(), y.tail<4>()};
-    Vec8 dy;
-    dy << s.qd, acceleration(s, in);
-    return dy;
+  auto advance = [&](const CraneState& from, const StuckAxes& stuck) {
+    auto f = [&](double, const Vec8& y) {
+      const CraneState s{y.head<4>(), y.tail<4>()};
+      Vec8 dy;
+      dy << s.qd, acceleration(s, in, stuck);
+      return dy;
+    };
+    Vec8 y;
+    y << from.q, from.qd;
+    const Vec8 next = rk4Step<8>(f, 0.0, y, h);
+    return CraneState{next.head<4>(), next.tail<4>()};
   };
-  Vec8 y;
-  y << x.q, x.qd;
-  const Vec8 next = rk4Step<8>(f, 0.0, y, h);
-  return {next.head<4>(), next.tail<4>()};
+  const CraneState free_end = advance(x, {});
+  const StuckAxes stuck = stuckAxes(x, free_end, in);
+  return stuck.any() ? advance(atRest(x, stuck), stuck) : free_end;
 }
 
 }  // namespace cranelab

@@ -5,6 +5,7 @@
 
 #include "dynamics/actuator.h"
 #include "dynamics/plant_model.h"
+#include "dynamics/stiction.h"
 
 namespace cranelab {
 
@@ -26,11 +27,18 @@ class Plant {
 
   /// Generalised force [F_x, F_theta] the drives apply at actuated velocity qd_a.
   Vec2 appliedForce(const HeldInput& in, const Vec2& qd_a) const;
-  /// q'' at the state under the held input.
-  Vec4 acceleration(const CraneState& x, const HeldInput& in) const;
+  /// q'' at the state under the held input; the `stuck` axes are held at rest.
+  Vec4 acceleration(const CraneState& x, const HeldInput& in, const StuckAxes& stuck = {}) const;
+  /// Actuated axes that static friction holds over a step from `start`, given where the
+  /// step ends without holding (`free_end`): those at rest or whose velocity changed sign
+  /// in the step, and whose holding force is at most mu. None when friction is off.
+  StuckAxes stuckAxes(const CraneState& start, const CraneState& free_end,
+                      const HeldInput& in) const;
+  /// `x` with the stuck axes' velocities set to zero.
+  static CraneState atRest(CraneState x, const StuckAxes& stuck);
   /// Duty and force to hold for a controller demand at the current state.
   HeldInput holdDemand(const Vec2& demand, const CraneState& x) const;
-  /// Advance the mechanical state by one RK4 step of h seconds.
+  /// Advance the mechanical state by one RK4 step of h seconds, with stick-slip friction.
   CraneState step(const CraneState& x, const HeldInput& in, double h) const;
 
   const PlantModel& model() const { return *model_; }

@@ -4,6 +4,11 @@ add_executable(core_bench core_bench.cpp)
 target_link_libraries(core_bench PRIVATE cranelab_core benchmark::benchmark)
 
 # --- runtime bench ---
+# The machine's own floor under the loop's timing (plain POSIX threads).
+add_executable(cpu_availability_bench cpu_availability_bench.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(cpu_availability_bench PRIVATE Threads::Threads)
+
 add_executable(loop_bench loop_bench.cpp)
 target_link_libraries(loop_bench PRIVATE cranelab_hal_sim cranelab_runtime)
 # --- end runtime bench ---

@@ -146,6 +146,56 @@ TEST(Plant, RestStaysAtRest) {
   }
 }
 
+// Static friction: a push below mu leaves a resting axis at rest (sgn(0) = 0 inside RK4
+// used to creep it), a push above mu moves it, and a sliding axis stops and stays.
+CraneState restingAt(double x, double theta) {
+  CraneState s;
+  s.q << x, theta, 0.0, 0.0;
+  return s;
+}
+
+CraneState pushFor(const Plant& plant, CraneState s, const Vec2& force, double seconds) {
+  HeldInput in;
+  in.force = force;
+  for (int k = 0; k < std::lround(seconds / 1e-3); ++k) s = plant.step(s, in, 1e-3);
+  return s;
+}
+
+TEST(StickSlip, APushBelowTheCoulombLevelDoesNotMoveARestingAxis) {
+  const CraneParameters p;
+  for (ModelKind kind : {ModelKind::kPaper, ModelKind::kLagrange}) {
+    Plant plant({kind, true, ActuatorMode::kIdeal}, p);
+    for (double fraction : {0.05, 0.5, 0.95}) {
+      const Vec2 push(fraction * p.coulomb_x_N, -fraction * p.coulomb_theta_Nm);
+      const CraneState end = pushFor(plant, restingAt(0.3, 2.0), push, 20.0);
+      EXPECT_EQ(end.q[kX], 0.3) << "fraction " << fraction;
+      EXPECT_EQ(end.q[kTheta], 2.0) << "fraction " << fraction;
+    }
+  }
+}
+
+TEST(StickSlip, APushAboveTheCoulombLevelBreaksAway) {
+  const CraneParameters p;
+  Plant plant({ModelKind::kLagrange, true, ActuatorMode::kIdeal}, p);
+  const CraneState end = pushFor(plant, restingAt(0.3, 2.0), Vec2(1.5 * p.coulomb_x_N, 0), 1.0);
+  // Steady sliding speed where viscous friction takes the excess: 0.5 mu_x / B_x.
+  EXPECT_NEAR(end.qd[kX], 0.5 * p.coulomb_x_N / p.viscous_x_Ns_per_m, 2e-4);
+  EXPECT_EQ(end.q[kTheta], 2.0);  // the jib, pushed by nothing, stays held
+}
+
+TEST(StickSlip, ASlidingTrolleyStopsAndStaysStoppedWhileTheLoadSwings) {
+  Plant plant({ModelKind::kLagrange, true, ActuatorMode::kIdeal}, CraneParameters{});
+  CraneState s = restingAt(0.3, 1.0);
+  s.qd[kX] = 0.05;
+  s.q[kAlpha] = 0.05;  // the swinging load pulls on it with ~m2 g alpha = 0.16 N < mu_x
+  s = pushFor(plant, s, Vec2::Zero(), 2.0);
+  const double stopped_at = s.q[kX];
+  EXPECT_GT(stopped_at, 0.3);
+  s = pushFor(plant, s, Vec2::Zero(), 10.0);
+  EXPECT_EQ(s.q[kX], stopped_at);
+  EXPECT_EQ(s.qd[kX], 0.0);
+}
+
 TEST(Friction, ViscousAndCoulombWithSignOfZeroEqualToZero) {
   const CraneParameters p;
   EXPECT_EQ(sgn(0.0), 0.0);

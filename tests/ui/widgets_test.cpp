@@ -1,7 +1,9 @@
 // GUI behaviour without GL (QT_QPA_PLATFORM=offscreen): knobs reach the runtime, presets
 // round-trip, the stability indicator warns, the emergency stop and closing the window
 // leave the PWM at zero.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 
@@ -21,6 +23,7 @@
 #include "panels/run_controls.h"
 #include "plots/live_plot_panel.h"
 #include "plots/min_max_decimator.h"
+#include "plots/pixel_simplifier.h"
 #include "session/runtime_session.h"
 #include "tuning/gain_knob.h"
 #include "tuning/stability_indicator.h"
@@ -68,6 +71,56 @@ TEST(MinMaxDecimator, KeepsEveryColumnsExtremesInOrder) {
   for (int i = 1; i < pts.size(); ++i) EXPECT_LE(pts[i - 1].x(), pts[i].x());
   for (const QPointF& p : pts) peak = std::max(peak, p.y());
   EXPECT_NEAR(peak, std::sin(12.345) + 5.0, 1e-12);
+}
+
+// Pixel distance from p to the segment of `line` whose x-span holds p (x ascending).
+double pixelDistanceToLine(QPointF p, const QVector<QPointF>& line, PixelScale k) {
+  auto after = std::lower_bound(line.begin(), line.end(), p.x(),
+                                [](const QPointF& a, double x) { return a.x() < x; });
+  if (after == line.begin())
+    return std::hypot((p.x() - after->x()) * k.px_per_x, (p.y() - after->y()) * k.px_per_y);
+  const QPointF a = *(after - 1), b = *after;
+  const double ax = a.x() * k.px_per_x, ay = a.y() * k.px_per_y;
+  const double dx = b.x() * k.px_per_x - ax, dy = b.y() * k.px_per_y - ay;
+  const double px = p.x() * k.px_per_x - ax, py = p.y() * k.px_per_y - ay;
+  const double u = std::clamp((px * dx + py * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+  return std::hypot(px - u * dx, py - u * dy);
+}
+
+TEST(PixelSimplifier, AFlatLineNeedsOnlyItsEnds) {
+  QVector<QPointF> flat;
+  for (int i = 0; i < 2000; ++i) flat.append(QPointF(i * 0.015, 0.3));
+  const QVector<QPointF> out = simplifyForPixels(flat, PixelScale{1000 / 30.0, 200 / 0.1});
+  ASSERT_EQ(out.size(), 2);
+  EXPECT_EQ(out.front(), flat.front());
+  EXPECT_EQ(out.back(), flat.back());
+}
+
+TEST(PixelSimplifier, ASmoothSignalShrinksAndStaysWithinAQuarterPixel) {
+  std::vector<double> t(30000), v(30000);
+  for (int i = 0; i < 30000; ++i) t[i] = i * 1e-3, v[i] = std::sin(0.7 * t[i]);
+  const QVector<QPointF> decimated = decimateMinMax(t.data(), v.data(), 30000, 0, 30, 1000);
+  const PixelScale scale{1000 / 30.0, 200 / 2.0};
+  const QVector<QPointF> out = simplifyForPixels(decimated, scale);
+  EXPECT_LT(out.size(), decimated.size() / 4);
+  for (const QPointF& p : decimated) ASSERT_LE(pixelDistanceToLine(p, out, scale), 0.25 + 1e-9);
+}
+
+TEST(PixelSimplifier, KeepsASpikeAndTheNoiseEnvelope) {
+  std::vector<double> t(30000), v(30000);
+  std::uint32_t seed = 12345;
+  for (int i = 0; i < 30000; ++i) {
+    seed = seed * 1664525u + 1013904223u;
+    t[i] = i * 1e-3;
+    v[i] = 0.01 * (seed / 4294967296.0 - 0.5) + (i == 20000 ? 1.0 : 0.0);
+  }
+  const QVector<QPointF> decimated = decimateMinMax(t.data(), v.data(), 30000, 0, 30, 1000);
+  const PixelScale scale{1000 / 30.0, 200 / 1.1};
+  const QVector<QPointF> out = simplifyForPixels(decimated, scale);
+  double peak = -1e9;
+  for (const QPointF& p : out) peak = std::max(peak, p.y());
+  EXPECT_GT(peak, 0.99);
+  for (const QPointF& p : decimated) ASSERT_LE(pixelDistanceToLine(p, out, scale), 0.25 + 1e-9);
 }
 
 TEST(TuningPanel, AKnobChangeReachesTheRuntimeParameters) {

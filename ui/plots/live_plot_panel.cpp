@@ -13,6 +13,7 @@
 #include <QVBoxLayout>
 
 #include "plots/min_max_decimator.h"
+#include "plots/pixel_simplifier.h"
 #include "plots/time_plot.h"
 
 namespace cranelab::ui {
@@ -160,23 +161,35 @@ void LivePlotPanel::refresh() {
 
 void LivePlotPanel::drawPlot(int plot, double t_begin, double t_end) {
   TimePlot& tp = *plots_[plot];
+  const int series_count = static_cast<int>(channels_[plot].size());
+  std::vector<QVector<QPointF>> series(series_count);
   double lo = INFINITY, hi = -INFINITY;
-  for (int s = 0; s < static_cast<int>(channels_[plot].size()); ++s) {
-    QVector<QPointF> pts = decimateMinMax(history_.time(), history_.channel(channels_[plot][s]),
-                                          history_.size(), t_begin, t_end, tp.plotWidthPixels());
-    for (QPointF& p : pts) {
+  for (int s = 0; s < series_count; ++s) {
+    series[s] = decimateMinMax(history_.time(), history_.channel(channels_[plot][s]),
+                               history_.size(), t_begin, t_end, tp.plotWidthPixels());
+    for (QPointF& p : series[s]) {
       p.setY(p.y() * scale_[plot]);
       lo = std::min(lo, p.y());
       hi = std::max(hi, p.y());
     }
-    last_point_count_ += static_cast<int>(pts.size());
-    tp.setSeriesData(s, pts);
   }
-  if (!auto_range_->isChecked()) return;
-  tp.setTimeRange(t_begin, t_end);
-  if (!(hi >= lo)) lo = -1, hi = 1;
-  const double margin = std::max(0.08 * (hi - lo), 1e-3 * std::max(1.0, std::abs(hi)));
-  tp.setValueRange(lo - margin, hi + margin);
+  const bool auto_range = auto_range_->isChecked();
+  if (auto_range) {
+    if (!(hi >= lo)) lo = -1, hi = 1;
+    const double margin = std::max(0.08 * (hi - lo), 1e-3 * std::max(1.0, std::abs(hi)));
+    lo -= margin, hi += margin;
+    tp.setTimeRange(t_begin, t_end);
+    tp.setValueRange(lo, hi);
+  }
+  // Only when the shown ranges are the ones just set: a mouse zoom magnifies the data,
+  // and what was invisible at the window's scale may not be at the zoomed one.
+  const PixelScale scale{tp.plotWidthPixels() / (t_end - t_begin),
+                         tp.plotHeightPixels() / (hi - lo)};
+  for (int s = 0; s < series_count; ++s) {
+    if (auto_range) series[s] = simplifyForPixels(series[s], scale);
+    last_point_count_ += static_cast<int>(series[s].size());
+    tp.setSeriesData(s, series[s]);
+  }
 }
 
 QImage LivePlotPanel::renderImage() {

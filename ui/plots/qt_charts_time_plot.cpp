@@ -83,6 +83,9 @@ class QtChartsTimePlot final : public TimePlot {
   int plotWidthPixels() const override {
     return std::max(50, static_cast<int>(chart_->plotArea().width() * view_->devicePixelRatioF()));
   }
+  int plotHeightPixels() const override {
+    return std::max(20, static_cast<int>(chart_->plotArea().height() * view_->devicePixelRatioF()));
+  }
 
  private:
   QChart* chart_;

@@ -30,6 +30,8 @@ class TimePlot : public QObject {
   virtual void setValueLabel(const QString& label) = 0;
   /// Width of the plotting area in device pixels: the decimator's column count.
   virtual int plotWidthPixels() const = 0;
+  /// Height of the plotting area in device pixels: the simplifier's vertical scale.
+  virtual int plotHeightPixels() const = 0;
 
  signals:
   /// The operator zoomed with the mouse; the owner stops auto-ranging.

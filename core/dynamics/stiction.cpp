@@ -1,0 +1,38 @@
+#include "dynamics/stiction.h"
+
+#include <Eigen/LU>
+
+#include "dynamics/friction.h"
+
+namespace cranelab {
+
+HeldDynamics heldForwardDynamics(const PlantModel& model, const Vec4& q, const Vec4& qd,
+                                 const Vec2& u_a, const StuckAxes& stuck) {
+  // Same right-hand side as forwardDynamics; a held axis has q' = 0, so its own
+  // friction term is zero there and its holding force is the unknown.
+  Vec4 rhs = -model.coriolis(q, qd) - model.gravity(q);
+  rhs.head<2>() += u_a;
+  rhs -= frictionForces(model.parameters(), qd);
+  const Mat4 M = model.massMatrix(q);
+  // Replace each held axis' row of M q'' = rhs by q''_i = 0; the other rows keep their
+  // coupling to it, which is what transmits the holding force to the payload.
+  Mat4 constrained = M;
+  Vec4 constrained_rhs = rhs;
+  for (int i = 0; i < 2; ++i) {
+    if (!stuck.held[i]) continue;
+    constrained.row(i).setZero();
+    constrained(i, i) = 1.0;
+    constrained_rhs[i] = 0.0;
+  }
+  HeldDynamics out;
+  out.qdd = constrained.partialPivLu().solve(constrained_rhs);
+  const Vec4 unbalanced = rhs - M * out.qdd;  // what friction must absorb on each row
+  for (int i = 0; i < 2; ++i) out.holding_force[i] = stuck.held[i] ? unbalanced[i] : 0.0;
+  return out;
+}
+
+double coulombLevel(const CraneParameters& p, int axis) {
+  return axis == kX ? p.coulomb_x_N : p.coulomb_theta_Nm;
+}
+
+}  // namespace cranelab

@@ -1,0 +1,33 @@
+#pragma once
+// Coulomb friction at rest. Eq. (1)'s mu sgn(q') is set-valued at q' = 0: a resting
+// trolley or jib stays at rest while the friction needed to hold it is at most mu.
+// Evaluating sgn(0) = 0 inside a fixed-step integrator instead lets any force, however
+// small, creep the axis forward (a 0.05 N push moved the trolley 1.2 mm in 20 s against
+// mu_x = 0.36 N). This file gives the dynamics with some actuated axes held at rest and
+// the friction force that holds them, so the plant can decide stick or slip per step.
+#include <array>
+
+#include "dynamics/plant_model.h"
+
+namespace cranelab {
+
+/// Which actuated axes (x, theta) static friction holds at rest over a step.
+struct StuckAxes {
+  std::array<bool, 2> held{false, false};
+  bool any() const { return held[0] || held[1]; }
+};
+
+struct HeldDynamics {
+  Vec4 qdd = Vec4::Zero();            ///< q'' with the held axes' q'' = 0
+  Vec2 holding_force = Vec2::Zero();  ///< friction on each held axis (0 if not held)
+};
+
+/// q'' with the held axes at rest (their q' must be 0), viscous and sliding Coulomb
+/// friction on the others, and the friction force each held axis needs.
+HeldDynamics heldForwardDynamics(const PlantModel& model, const Vec4& q, const Vec4& qd,
+                                 const Vec2& u_a, const StuckAxes& stuck);
+
+/// Coulomb level mu of an actuated axis (0 = x, 1 = theta).
+double coulombLevel(const CraneParameters& p, int axis);
+
+}  // namespace cranelab
