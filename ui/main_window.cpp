@@ -204,19 +204,28 @@ void MainWindow::wireSignals() {
   connect(connection_, &ConnectionPanel::disconnectRequested, this, [this] { link_.disconnect(); });
   connect(simulator_, &SimulatorPanel::pushRequested, this,
           [this](Coord axis, double delta) { link_.pushPayload(axis, delta); });
-  connect(simulator_, &SimulatorPanel::optionsChanged, this, [this](const SimulatorOptions& o) {
-    std::string error;
-    if (link_.onSimulator() && !link_.setSimulatorOptions(o, &error))
-      statusBar()->showMessage(
-          tr("Simulator options not applied: %1").arg(QString::fromStdString(error)), 8000);
-  });
+  connect(simulator_, &SimulatorPanel::optionsChanged, this, &MainWindow::applySimulatorOptions);
+}
+
+void MainWindow::applySimulatorOptions(const SimulatorOptions& options) {
+  std::string error;
+  if (!link_.onSimulator() || link_.setSimulatorOptions(options, &error)) {
+    simulator_applied_ = options;  // off the simulator: used at the next connect
+    return;
+  }
+  // Refused (a run is going on): the switches must keep showing what the plant runs with.
+  simulator_->setOptions(simulator_applied_);
+  statusBar()->showMessage(
+      tr("Simulator options not applied: %1").arg(QString::fromStdString(error)), 8000);
 }
 
 void MainWindow::connectSimulator() {
   plots_->clear();  // a new connection restarts the loop's clock at 0
   move_ = MoveTracker{};
   std::string error;
-  if (!link_.connectSimulator(simulator_->options(), &error))
+  if (link_.connectSimulator(simulator_->options(), &error))
+    simulator_applied_ = simulator_->options();
+  else
     QMessageBox::warning(this, tr("Simulator"), QString::fromStdString(error));
   link_.setParameters(tuning_->parameters());
   if (view3d_)

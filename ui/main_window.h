@@ -39,6 +39,7 @@ class MainWindow : public QMainWindow {
   ~MainWindow() override;
 
   TuningPanel* tuningPanel() const { return tuning_; }
+  SimulatorPanel* simulatorPanel() const { return simulator_; }
   RunControls* runControls() const { return run_; }
   LivePlotPanel* plots() const { return plots_; }
   CraneView3D* view3d() const { return view3d_; }
@@ -76,6 +77,7 @@ class MainWindow : public QMainWindow {
   void restoreSettings();
   void saveSettings() const;
   void connectSimulator();
+  void applySimulatorOptions(const SimulatorOptions& options);
   void connectSerial(const QString& path);
   void onFrame();
   void onStatusTick();
@@ -91,6 +93,7 @@ class MainWindow : public QMainWindow {
   ConnectionPanel* connection_ = nullptr;
   MetricsPanel* metrics_ = nullptr;
   SimulatorPanel* simulator_ = nullptr;
+  SimulatorOptions simulator_applied_;  ///< what the simulator runs with; a refusal reverts to it
   QLabel* fault_banner_ = nullptr;
   QLabel* status_label_ = nullptr;
   QLabel* recording_label_ = nullptr;

@@ -32,11 +32,20 @@ class FakeRuntimeLink final : public RuntimeLink {
   LinkCounters counters() const override { return {}; }
   std::size_t drainTelemetry(std::vector<TelemetrySample>*) override { return 0; }
   void pushPayload(Coord, double) override {}
-  bool setSimulatorOptions(const SimulatorOptions&, std::string*) override { return true; }
+  bool setSimulatorOptions(const SimulatorOptions& o, std::string* error) override {
+    if (refuse_simulator_options) {
+      *error = "stop the run first";
+      return false;
+    }
+    simulator_options = o;
+    return true;
+  }
   std::string recordingFolder() const override { return "/tmp"; }
   std::string currentRecording() const override { return {}; }
 
   RuntimeParameters last;
+  SimulatorOptions simulator_options;
+  bool refuse_simulator_options = false;
   int parameter_writes = 0, starts = 0, estops = 0, disconnects = 0;
 
  private:

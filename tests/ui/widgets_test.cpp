@@ -9,10 +9,12 @@
 
 #include <gtest/gtest.h>
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QSettings>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -21,6 +23,7 @@
 #include "fake_runtime_link.h"
 #include "main_window.h"
 #include "panels/run_controls.h"
+#include "panels/simulator_panel.h"
 #include "plots/live_plot_panel.h"
 #include "plots/min_max_decimator.h"
 #include "plots/pixel_simplifier.h"
@@ -121,6 +124,22 @@ TEST(PixelSimplifier, KeepsASpikeAndTheNoiseEnvelope) {
   for (const QPointF& p : out) peak = std::max(peak, p.y());
   EXPECT_GT(peak, 0.99);
   for (const QPointF& p : decimated) ASSERT_LE(pixelDistanceToLine(p, out, scale), 0.25 + 1e-9);
+}
+
+TEST(SimulatorPanel, ARefusedSwitchShowsWhatThePlantStillRunsWith) {
+  test::FakeRuntimeLink link;
+  MainWindow window(link, filePresets(), offscreenOptions());
+  std::string error;
+  link.connectSimulator({}, &error);
+  QCheckBox* friction = window.simulatorPanel()->findChild<QCheckBox*>("friction");
+  ASSERT_NE(friction, nullptr);
+  friction->setChecked(false);  // accepted while idle
+  EXPECT_FALSE(link.simulator_options.friction);
+  link.refuse_simulator_options = true;  // a run is going on
+  friction->setChecked(true);
+  EXPECT_FALSE(friction->isChecked());
+  EXPECT_FALSE(window.simulatorPanel()->options().friction);
+  EXPECT_TRUE(window.statusBar()->currentMessage().contains("not applied"));
 }
 
 TEST(TuningPanel, AKnobChangeReachesTheRuntimeParameters) {

@@ -39,6 +39,7 @@ SimulatorPanel::SimulatorPanel(QWidget* parent) : QWidget(parent) {
   noise_->setToolTip(tr("Gaussian encoder noise on top of the quantisation"));
   friction_ = new QCheckBox(tr("Friction in the plant"));
   friction_->setChecked(true);
+  friction_->setObjectName("friction");
   friction_->setToolTip(
       tr("The uncertainty of the paper's study: the controller's model has none"));
   mass_scale_ = new QDoubleSpinBox;
