@@ -24,26 +24,11 @@
 #include <thread>
 #include <vector>
 
+#include "bench_options.h"
+
 namespace {
 
-struct Options {
-  double seconds = 10.0;
-  int priority = 50;
-};
-
-bool parseOptions(int argc, char** argv, Options* options) {
-  for (int i = 1; i < argc; ++i) {
-    const bool has_value = i + 1 < argc;
-    if (std::strcmp(argv[i], "--seconds") == 0 && has_value) {
-      options->seconds = std::atof(argv[++i]);
-    } else if (std::strcmp(argv[i], "--priority") == 0 && has_value) {
-      options->priority = std::atoi(argv[++i]);
-    } else {
-      return false;
-    }
-  }
-  return options->seconds > 0.0 && options->priority >= 0 && options->priority <= 99;
-}
+using cranelab::bench::TimingOptions;
 
 double nowUs() {
   timespec ts{};
@@ -91,7 +76,7 @@ Result spin(double seconds) {
   return r;
 }
 
-Result measureCpu(int cpu, const Options& options) {
+Result measureCpu(int cpu, const TimingOptions& options) {
   Result r;
   std::thread worker([&] {
     cpu_set_t set;
@@ -125,8 +110,8 @@ void report(int cpu, const Result& r, long long steal_ticks, double seconds) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options options;
-  if (!parseOptions(argc, argv, &options)) {
+  TimingOptions options{10.0, 50};
+  if (!cranelab::bench::parseTimingOptions(argc, argv, &options)) {
     std::fprintf(stderr, "usage: %s [--seconds N] [--priority P (0..99, 0 = SCHED_OTHER)]\n",
                  argv[0]);
     return 2;

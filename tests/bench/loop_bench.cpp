@@ -14,30 +14,14 @@
 #include <cstring>
 #include <thread>
 
+#include "bench_options.h"
 #include "runtime/control_loop.h"
 #include "runtime/realtime_clock.h"
 #include "sim/simulator_backend.h"
 
 namespace {
 
-struct Options {
-  double seconds = 60.0;
-  int priority = 0;
-};
-
-bool parseOptions(int argc, char** argv, Options* options) {
-  for (int i = 1; i < argc; ++i) {
-    const bool has_value = i + 1 < argc;
-    if (std::strcmp(argv[i], "--seconds") == 0 && has_value) {
-      options->seconds = std::atof(argv[++i]);
-    } else if (std::strcmp(argv[i], "--priority") == 0 && has_value) {
-      options->priority = std::atoi(argv[++i]);
-    } else {
-      return false;
-    }
-  }
-  return options->seconds > 0.0;
-}
+using cranelab::bench::TimingOptions;
 
 void printSummary(const char* what, const cranelab::DurationSummary& d) {
   std::printf("%-10s p50 %7.1f us   p99 %7.1f us   max %8.1f us   mean %7.1f us   (n = %llu)\n",
@@ -49,8 +33,8 @@ void printSummary(const char* what, const cranelab::DurationSummary& d) {
 
 int main(int argc, char** argv) {
   using namespace cranelab;
-  Options options;
-  if (!parseOptions(argc, argv, &options)) {
+  TimingOptions options{60.0, 0};
+  if (!cranelab::bench::parseTimingOptions(argc, argv, &options)) {
     std::fprintf(stderr, "usage: %s [--seconds N] [--priority P]\n", argv[0]);
     return 2;
   }
