@@ -31,6 +31,9 @@ install_packages() {
 build() {  # build DIR [cmake options...]
   local dir=$1
   shift
+  # ccache hits across clones in other folders (CI builds a fresh clone): hash paths
+  # relative to the source tree, not the absolute build directory.
+  export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@"
   cmake --build "$dir" -j "$JOBS"
 }

@@ -75,6 +75,9 @@ class HardwareInterface {
   virtual std::string name() const = 0;
   /// Thread-safe snapshot of the link counters.
   virtual LinkCounters counters() const { return {}; }
+  /// One encoder count per axis [m, rad, rad, rad] of the positions read() reports;
+  /// zero where unknown or exact. The state estimator uses it at low speed.
+  virtual Vec4 encoderResolution() const { return Vec4::Zero(); }
 };
 
 }  // namespace cranelab

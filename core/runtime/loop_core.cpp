@@ -25,6 +25,14 @@ bool axisInhibited(std::uint8_t bits, int i) {
   return (bits & mask) != 0;
 }
 
+/// The configured estimator, with the backend's encoder counts where none is configured.
+EstimatorConfig withBackendCounts(EstimatorConfig config, const HardwareInterface& hw) {
+  const Vec4 counts = hw.encoderResolution();
+  for (int i = 0; i < 4; ++i)
+    if (config.count_size[i] <= 0.0) config.count_size[i] = std::max(0.0, counts[i]);
+  return config;
+}
+
 }  // namespace
 
 LoopCore::LoopCore(HardwareInterface& hw, const LoopConfig& config,
@@ -35,7 +43,7 @@ LoopCore::LoopCore(HardwareInterface& hw, const LoopConfig& config,
       nominal_(makePlantModel(config.nominal_model, config.nominal_params)),
       actuators_(config.nominal_params),
       setpoint_(initial.setpoint),
-      estimator_(config.estimator),
+      estimator_(withBackendCounts(config.estimator, hw)),
       supervisor_(initial.limits, config.period_s) {
   controller_.emplace(*nominal_, initial.controller);
 }

@@ -1,15 +1,20 @@
 #include "runtime/state_estimator.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace cranelab {
 
-StateEstimator::StateEstimator(const EstimatorConfig& config) : config_(config) {}
+StateEstimator::StateEstimator(const EstimatorConfig& config) : config_(config) {
+  for (int i = 0; i < 4; ++i) slow_dwell_s_[i] = M_E / (2.0 * M_PI * config_.bandwidth_hz[i]);
+}
 
 void StateEstimator::reset(const Vec4& q) {
   position_ = q;
   estimate_.q = q;
   estimate_.qd.setZero();
+  last_reading_ = q;
+  dwell_s_.setZero();
 }
 
 void StateEstimator::prepareGains(double dt) {
@@ -33,12 +38,36 @@ const CraneState& StateEstimator::update(const Vec4& q, double dt) {
   const Vec4 residual = q - predicted;
   position_ = predicted + position_gain_.cwiseProduct(residual);
   estimate_.qd += velocity_gain_.cwiseProduct(residual);
+  for (int i = 0; i < 4; ++i)
+    if (config_.count_size[i] > 0.0) applyCountInterval(i, q[i], dt);
   estimate_.q = q;
   return estimate_;
 }
 
+void StateEstimator::applyCountInterval(int axis, double reading, double dt) {
+  const double count = config_.count_size[axis];
+  double& v = estimate_.qd[axis];
+  dwell_s_[axis] += dt;
+  const double change = reading - last_reading_[axis];
+  const bool slow = dwell_s_[axis] > slow_dwell_s_[axis];
+  if (change == 0.0) {
+    // Still on the same count after the observer's time constant: the axis cannot
+    // be moving faster than one count per dwell.
+    if (slow) v = std::clamp(v, -count / dwell_s_[axis], count / dwell_s_[axis]);
+    return;
+  }
+  const bool one_count = std::abs(std::abs(change) - count) < 0.5 * count;
+  if (slow && one_count) {
+    v = change / dwell_s_[axis];
+    position_[axis] = reading;
+  }
+  last_reading_[axis] = reading;
+  dwell_s_[axis] = 0.0;
+}
+
 const CraneState& StateEstimator::predict(double dt) {
   if (dt > 0.0) position_ += dt * estimate_.qd;
+  if (dt > 0.0) dwell_s_ += Vec4::Constant(dt);  // the reading is as old as this
   estimate_.q = position_;
   return estimate_;
 }

@@ -17,12 +17,23 @@
 //
 // The controller gets the measured position itself on a fresh frame (no lag)
 // and the predicted position when a frame is missing.
+//
+// Slow motion (count-interval estimate): with a known encoder count c, a reading
+// that changes by one count after dwelling D longer than e / w on the previous one
+// means a speed of about c / D, while the observer alone would answer the step
+// with a velocity pulse of about c w / e (0.9 mm/s for 10 um at 40 Hz). That pulse,
+// times the drives' back-EMF compensation, is enough to break static friction and
+// creep a resting trolley. So after such a dwell the velocity is set to c / D, and
+// while the reading dwells longer than e / w its magnitude is bounded by c / dwell.
 #include "dynamics/types.h"
 
 namespace cranelab {
 
 struct EstimatorConfig {
   Vec4 bandwidth_hz{40.0, 40.0, 20.0, 20.0};  ///< f_c per axis [x, theta, alpha, beta]
+  /// One encoder count per axis [m, rad, rad, rad]; 0 = unknown or exact positions,
+  /// then the axis uses the observer alone. The loop fills zeros from its backend.
+  Vec4 count_size = Vec4::Zero();
 };
 
 class StateEstimator {
@@ -40,6 +51,8 @@ class StateEstimator {
 
  private:
   void prepareGains(double dt);
+  /// The slow-motion correction of one axis after the observer's update.
+  void applyCountInterval(int axis, double reading, double dt);
 
   EstimatorConfig config_;
   Vec4 position_ = Vec4::Zero();       ///< observer's position state x
@@ -47,6 +60,9 @@ class StateEstimator {
   double gains_dt_ = -1.0;             ///< dt the gains below were computed for
   Vec4 position_gain_ = Vec4::Zero();  ///< a
   Vec4 velocity_gain_ = Vec4::Zero();  ///< b / T
+  Vec4 slow_dwell_s_ = Vec4::Zero();   ///< e / w: beyond it a one-count step means slow motion
+  Vec4 last_reading_ = Vec4::Zero();   ///< the reading the dwell is measured on
+  Vec4 dwell_s_ = Vec4::Zero();        ///< time the reading has not changed
 };
 
 }  // namespace cranelab

@@ -49,7 +49,7 @@ CraneState ClosedLoopSimulation::advance(const CraneState& x, ControllerState* z
   Vec10 next = step(x, {});
   const CraneState free_end{next.segment<4>(0), next.segment<4>(4)};
   // Static friction may hold an axis that the unconstrained step would creep (plant.h).
-  if (const StuckAxes stuck = plant_.stuckAxes(x, free_end, in); stuck.any())
+  if (const StuckAxes stuck = plant_.stuckAxes(x, free_end, in, config_.dt_s); stuck.any())
     next = step(Plant::atRest(x, stuck), stuck);
   z->integral_error = next.tail<2>();
   return {next.segment<4>(0), next.segment<4>(4)};

@@ -22,12 +22,16 @@ Vec4 Plant::acceleration(const CraneState& x, const HeldInput& in, const StuckAx
   return heldForwardDynamics(*model_, x.q, x.qd, u, stuck).qdd;
 }
 
-StuckAxes Plant::stuckAxes(const CraneState& start, const CraneState& free_end,
-                           const HeldInput& in) const {
+StuckAxes Plant::stuckAxes(const CraneState& start, const CraneState& free_end, const HeldInput& in,
+                           double h) const {
   StuckAxes stuck;
   if (!config_.friction) return stuck;
-  for (int i = 0; i < 2; ++i)
-    stuck.held[i] = start.qd[i] == 0.0 || sgn(free_end.qd[i]) != sgn(start.qd[i]);
+  const Vec4 a0 = acceleration(start, in);
+  for (int i = 0; i < 2; ++i) {
+    const double v = start.qd[i];
+    const bool stops_within_step = sgn(a0[i]) == -sgn(v) && std::abs(v) <= std::abs(a0[i]) * h;
+    stuck.held[i] = v == 0.0 || sgn(free_end.qd[i]) != sgn(v) || stops_within_step;
+  }
   // Hold every candidate whose holding force is within mu; if one exceeds it, release
   // the one that exceeds it most (it slips) and ask again for the other.
   while (stuck.any()) {
@@ -75,7 +79,7 @@ CraneState Plant::step(const CraneState& x, const HeldInput& in, double h) const
     return CraneState{next.head<4>(), next.tail<4>()};
   };
   const CraneState free_end = advance(x, {});
-  const StuckAxes stuck = stuckAxes(x, free_end, in);
+  const StuckAxes stuck = stuckAxes(x, free_end, in, h);
   return stuck.any() ? advance(atRest(x, stuck), stuck) : free_end;
 }
 

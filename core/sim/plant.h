@@ -29,11 +29,14 @@ class Plant {
   Vec2 appliedForce(const HeldInput& in, const Vec2& qd_a) const;
   /// q'' at the state under the held input; the `stuck` axes are held at rest.
   Vec4 acceleration(const CraneState& x, const HeldInput& in, const StuckAxes& stuck = {}) const;
-  /// Actuated axes that static friction holds over a step from `start`, given where the
-  /// step ends without holding (`free_end`): those at rest or whose velocity changed sign
-  /// in the step, and whose holding force is at most mu. None when friction is off.
-  StuckAxes stuckAxes(const CraneState& start, const CraneState& free_end,
-                      const HeldInput& in) const;
+  /// Actuated axes that static friction holds over a step of h seconds from `start`,
+  /// given where the step ends without holding (`free_end`). Candidates are the axes at
+  /// rest, those whose velocity changed sign, and those that the deceleration at the
+  /// start would stop within the step (RK4's stages straddle the stop and can end with
+  /// the wrong sign of velocity). A candidate is held if its holding force is at most mu.
+  /// None when friction is off.
+  StuckAxes stuckAxes(const CraneState& start, const CraneState& free_end, const HeldInput& in,
+                      double h) const;
   /// `x` with the stuck axes' velocities set to zero.
   static CraneState atRest(CraneState x, const StuckAxes& stuck);
   /// Duty and force to hold for a controller demand at the current state.

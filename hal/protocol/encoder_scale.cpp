@@ -13,6 +13,11 @@ std::array<double, 4> EncoderScale::countsPerUnit() const {
           beta_counts_per_rev / kRev};
 }
 
+std::array<double, 4> EncoderScale::countSize() const {
+  const std::array<double, 4> k = countsPerUnit();
+  return {1.0 / k[0], 1.0 / k[1], 1.0 / k[2], 1.0 / k[3]};
+}
+
 std::array<double, 4> EncoderScale::toSi(const std::array<std::int32_t, 4>& counts) const {
   const std::array<double, 4> k = countsPerUnit();
   std::array<double, 4> si{};

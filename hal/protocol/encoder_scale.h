@@ -18,6 +18,8 @@ struct EncoderScale {
   std::array<double, 4> toSi(const std::array<std::int32_t, 4>& counts) const;
   /// [m, rad, rad, rad] to the nearest counts, saturated to the i32 range.
   std::array<std::int32_t, 4> toCounts(const std::array<double, 4>& si) const;
+  /// One count of each axis in [m, rad, rad, rad].
+  std::array<double, 4> countSize() const;
 
  private:
   std::array<double, 4> countsPerUnit() const;

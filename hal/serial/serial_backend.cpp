@@ -5,6 +5,7 @@
 #include <chrono>
 #include <thread>
 
+#include "protocol/encoder_scale.h"
 #include "protocol/frames.h"
 #include "serial_port_worker.h"
 
@@ -140,6 +141,11 @@ void SerialBackend::queueCommand(const ActuatorCommand& command) {
   // A full ring means the port thread has not run for 64 ms: the command is
   // dropped (counted by the ring) and the device's watchdog takes over.
   if (shared_->commands.push(queued)) shared_->wakeup.signal();
+}
+
+Vec4 SerialBackend::encoderResolution() const {
+  const std::array<double, 4> c = protocol::kEncoderScaleV1.countSize();
+  return {c[0], c[1], c[2], c[3]};
 }
 
 LinkCounters SerialBackend::counters() const {

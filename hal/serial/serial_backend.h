@@ -44,6 +44,7 @@ class SerialBackend final : public HardwareInterface {
   HwResult write(double t, double dt, const ActuatorCommand& command) override;
   std::string name() const override { return name_; }
   LinkCounters counters() const override;
+  Vec4 encoderResolution() const override;  ///< protocol v1's encoder scale
 
   /// Any thread: where the link stands, and why it is not connected.
   LinkState linkState() const { return shared_->state.load(std::memory_order_acquire); }

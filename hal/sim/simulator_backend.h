@@ -60,6 +60,10 @@ class SimulatorBackend final : public HardwareInterface, public VelocitySource {
   HwResult read(double t, double dt, SensorFrame* out) override;
   HwResult write(double t, double dt, const ActuatorCommand& command) override;
   std::string name() const override { return "simulator"; }
+  /// The simulated encoders' counts; zero with ideal sensing (exact positions).
+  Vec4 encoderResolution() const override {
+    return config_.ideal_sensing ? Vec4::Zero() : config_.sensors.resolution;
+  }
 
   /// The true velocities of the simulated state (VelocitySource).
   Vec4 velocities() const override { return state_.qd; }

@@ -33,6 +33,29 @@ TEST(ClosedLoopSimulator, IsmcReachesTheSetPointFromRestWithTheEstimator) {
   EXPECT_LT(std::abs(x.q[kBeta]) * 180.0 / M_PI, 1.0);
 }
 
+// After the move the force settles just below the Coulomb level. A one-count velocity
+// pulse from the estimator, through the drives' back-EMF compensation, used to break
+// static friction again and again: the trolley crept 1.5 mm past the target in 20 s.
+TEST(ClosedLoopSimulator, StaysAtTheSetPointOnceThere) {
+  SimulatorBackend sim(SimulatorConfig{});
+  test::Recorder recorder(60001);
+  LoopConfig config;
+  config.timing = LoopTiming::kFreeRun;
+  config.max_steps = 60001;  // 60 s
+  config.observer = &recorder;
+  ControlLoop loop(sim, config, RuntimeParameters{});
+  loop.start();
+  ASSERT_TRUE(loop.launch().ok());
+  loop.waitUntilFinished();
+  ASSERT_EQ(recorder.samples.size(), 60001u);
+  const Vec4 at_20s = recorder.samples[20000].q, at_60s = recorder.samples[60000].q;
+  EXPECT_LE(std::abs(at_60s[kX] - at_20s[kX]), 2.5e-5) << "x crept over 40 s";
+  EXPECT_LE(std::abs(at_60s[kTheta] - at_20s[kTheta]), 2.5 * 2.0 * M_PI / 16384.0)
+      << "theta crept over 40 s";
+  EXPECT_NEAR(at_60s[kX], 0.3, 0.5e-3);
+  EXPECT_NEAR(at_60s[kTheta] * 180.0 / M_PI, 135.0, 0.05);
+}
+
 // With ideal sensing the loop computes what the offline simulation computes, step
 // for step; only the ISMC integral differs (trapezoid here, integrated with the plant
 // by RK4 there), which leaves differences far below a micrometre.

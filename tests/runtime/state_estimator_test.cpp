@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace cranelab {
@@ -76,6 +77,61 @@ TEST(StateEstimator, ResetStartsAtRestAtTheGivenPosition) {
   EXPECT_EQ(estimator.estimate().qd, Vec4::Zero());
   estimator.update(q, kDt);  // standing still after the reset: no velocity kick
   EXPECT_EQ(estimator.estimate().qd, Vec4::Zero());
+}
+
+// Encoder counts: slow motion is seen as one count after a long dwell.
+constexpr double kCount = 1e-5;  // the trolley encoder, 10 um
+
+EstimatorConfig quantisedX() {
+  EstimatorConfig config;
+  config.count_size[kX] = kCount;
+  return config;
+}
+
+/// Largest |x velocity| over `steps` samples holding the reading at x.
+double peakSpeedHolding(StateEstimator& estimator, double x, int steps) {
+  double peak = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    estimator.update(Vec4(x, 0, 0, 0), kDt);
+    peak = std::max(peak, std::abs(estimator.estimate().qd[kX]));
+  }
+  return peak;
+}
+
+TEST(StateEstimator, AOneCountStepAfterALongDwellMeansSlowMotionNotAPulse) {
+  StateEstimator plain, counted(quantisedX());
+  for (StateEstimator* e : {&plain, &counted}) {
+    e->reset(Vec4::Zero());
+    peakSpeedHolding(*e, 0.0, 199);  // 200 ms on one count, the step comes on the 200th
+  }
+  const double plain_peak = peakSpeedHolding(plain, kCount, 50);
+  const double counted_peak = peakSpeedHolding(counted, kCount, 50);
+  EXPECT_GT(plain_peak, 0.8e-3);                  // the observer alone: ~0.9 mm/s
+  EXPECT_LE(counted_peak, 1.001 * kCount / 0.2);  // one count in 200 ms: 0.05 mm/s
+  EXPECT_GT(counted_peak, 0.9 * kCount / 0.2);
+}
+
+TEST(StateEstimator, AVelocityDecaysAsOneCountPerDwellOnceTheAxisStops) {
+  StateEstimator estimator(quantisedX());
+  estimator.reset(Vec4::Zero());
+  double x = 0.0;
+  for (int k = 1; k <= 200; ++k) {  // 0.2 m/s, quantised: 20 counts per sample
+    x = std::round(0.2 * k * kDt / kCount) * kCount;
+    estimator.update(Vec4(x, 0, 0, 0), kDt);
+  }
+  EXPECT_NEAR(estimator.estimate().qd[kX], 0.2, 0.002);  // fast motion: the observer as before
+  peakSpeedHolding(estimator, x, 500);                   // stopped for 0.5 s
+  EXPECT_LE(std::abs(estimator.estimate().qd[kX]), kCount / 0.5 + 1e-12);
+}
+
+TEST(StateEstimator, CountsOnlyChangeTheAxesThatHaveThem) {
+  StateEstimator plain, counted(quantisedX());
+  const Vec4 velocity(0.0, 0.2, 0.1, 0.05);  // x still; the others exact and moving
+  for (StateEstimator* e : {&plain, &counted}) {
+    e->reset(Vec4::Zero());
+    for (int k = 1; k <= 300; ++k) e->update(velocity * (k * kDt), kDt);
+  }
+  EXPECT_EQ(plain.estimate().qd, counted.estimate().qd);
 }
 
 }  // namespace
