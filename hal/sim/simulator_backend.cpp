@@ -29,12 +29,15 @@ HwResult SimulatorBackend::configure() {
   if (!(config_.max_step_s > 0.0)) return HwResult::error("max_step_s must be > 0");
   state_ = config_.initial;
   sensors_.reset(state_.q);
+  plant_t_ = 0.0;
+  held_duty_.setZero();
   active_ = false;
   sequence_ = 0;
   return HwResult::okay();
 }
 
 HwResult SimulatorBackend::activate() {
+  held_duty_.setZero();  // the drives start from zero until the first write
   active_ = true;
   return HwResult::okay();
 }
@@ -50,6 +53,7 @@ HwResult SimulatorBackend::cleanup() {
 }
 
 HwResult SimulatorBackend::read(double t, double, SensorFrame* out) {
+  advanceTo(t);
   if (!state_.q.allFinite() || !state_.qd.allFinite())
     return HwResult::error("simulated state became non-finite (the simulation diverged)");
   out->q = config_.ideal_sensing ? state_.q : sensors_.reported();
@@ -60,17 +64,27 @@ HwResult SimulatorBackend::read(double t, double, SensorFrame* out) {
   return HwResult::okay();
 }
 
-HwResult SimulatorBackend::write(double, double dt, const ActuatorCommand& command) {
+HwResult SimulatorBackend::write(double t, double, const ActuatorCommand& command) {
+  advanceTo(t);  // the previous duty drove the crane until now
+  held_duty_ = command.duty.cwiseMax(-1.0).cwiseMin(1.0);
+  return HwResult::okay();
+}
+
+void SimulatorBackend::advanceTo(double t) {
+  if (!(t >= plant_t_)) {  // a new loop clock (or NaN): the crane continues from here
+    if (std::isfinite(t)) plant_t_ = t;
+    return;
+  }
+  const double dt = t - plant_t_;
+  if (dt <= 0.0) return;
   applyPendingImpulses();
   HeldInput input;  // coasting: zero force in ideal mode
-  if (active_) input.duty = command.duty.cwiseMax(-1.0).cwiseMin(1.0);
+  if (active_) input.duty = held_duty_;
   const Plant& plant = active_ ? driven_ : coasting_;
-  if (dt > 0.0) {
-    const int substeps = std::max(1, static_cast<int>(std::ceil(dt / config_.max_step_s - 1e-9)));
-    for (int i = 0; i < substeps; ++i) state_ = plant.step(state_, input, dt / substeps);
-  }
+  const int substeps = std::max(1, static_cast<int>(std::ceil(dt / config_.max_step_s - 1e-9)));
+  for (int i = 0; i < substeps; ++i) state_ = plant.step(state_, input, dt / substeps);
+  plant_t_ = t;
   sensors_.sample(state_.q);
-  return HwResult::okay();
 }
 
 void SimulatorBackend::requestSwingImpulse(Coord axis, double delta_rad_per_s) {

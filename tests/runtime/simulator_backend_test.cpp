@@ -24,6 +24,12 @@ SensorFrame readFrame(SimulatorBackend& sim, double t = 0.0) {
   return frame;
 }
 
+/// Writes `command` at loop time t and lets it act for dt (the next read is at t + dt).
+void hold(SimulatorBackend& sim, double t, double dt, const ActuatorCommand& command) {
+  ASSERT_TRUE(sim.write(t, dt, command).ok());
+  readFrame(sim, t + dt);
+}
+
 TEST(SimulatorBackend, QuantisesToTheEncoderResolution) {
   SimulatorConfig config = startingAt(Vec4(0.1234567, 1.0, 0.01, -0.02));
   SimulatorBackend sim(config);
@@ -45,8 +51,8 @@ TEST(SimulatorBackend, IdealSensingReportsTheTruthAndItsVelocities) {
   SimulatorBackend sim(config);
   ASSERT_TRUE(sim.configure().ok());
   EXPECT_EQ(readFrame(sim).q, config.initial.q);
-  ASSERT_TRUE(sim.write(0.0, kDt, ActuatorCommand{}).ok());
-  EXPECT_EQ(readFrame(sim).q, sim.trueState().q);
+  hold(sim, 0.0, kDt, ActuatorCommand{});
+  EXPECT_EQ(readFrame(sim, kDt).q, sim.trueState().q);
   EXPECT_EQ(sim.velocities(), sim.trueState().qd);
   EXPECT_NEAR(sim.velocities()[kAlpha], 0.4, 0.01);
 }
@@ -63,8 +69,8 @@ TEST(SimulatorBackend, NoiseIsGaussianAndReproducibleFromItsSeed) {
   bool same_as_b = true, same_as_c = true;
   constexpr int kN = 4000;
   for (int k = 0; k < kN; ++k) {
-    for (SimulatorBackend* sim : {&a, &b, &c}) ASSERT_TRUE(sim->write(k * kDt, 0.0, {}).ok());
-    const double xa = readFrame(a).q[kX], xb = readFrame(b).q[kX], xc = readFrame(c).q[kX];
+    const double t = (k + 1) * kDt;  // each read a new sample
+    const double xa = readFrame(a, t).q[kX], xb = readFrame(b, t).q[kX], xc = readFrame(c, t).q[kX];
     same_as_b = same_as_b && xa == xb;
     same_as_c = same_as_c && xa == xc;
     sum += xa - 0.3;
@@ -86,10 +92,10 @@ TEST(SimulatorBackend, TransportDelayShowsPositionsFromSamplesAgo) {
   ASSERT_TRUE(sim.configure().ok());
   std::vector<double> truth{sim.trueState().q[kX]};
   for (int k = 1; k <= 10; ++k) {
-    ASSERT_TRUE(sim.write(k * kDt, kDt, ActuatorCommand{}).ok());
+    const double reported = readFrame(sim, k * kDt).q[kX];
     truth.push_back(sim.trueState().q[kX]);
     const double expected = truth[std::max(k - 3, 0)];
-    EXPECT_DOUBLE_EQ(readFrame(sim).q[kX], expected) << "sample " << k;
+    EXPECT_DOUBLE_EQ(reported, expected) << "sample " << k;
   }
 }
 
@@ -97,17 +103,33 @@ TEST(SimulatorBackend, DrivesOnlyWhenActivatedAndCoastsOtherwise) {
   SimulatorBackend sim(startingAt(Vec4(0.2, 0.0, 0.0, 0.0)));
   ASSERT_TRUE(sim.configure().ok());
   const ActuatorCommand full{Vec2(1.0, 1.0)};
-  for (int k = 0; k < 200; ++k) ASSERT_TRUE(sim.write(k * kDt, kDt, full).ok());
+  for (int k = 0; k < 200; ++k) hold(sim, k * kDt, kDt, full);
   EXPECT_EQ(sim.trueState().q.head<2>(), Vec2(0.2, 0.0));  // not active: duty ignored
   ASSERT_TRUE(sim.activate().ok());
-  for (int k = 0; k < 200; ++k) ASSERT_TRUE(sim.write(k * kDt, kDt, full).ok());
+  for (int k = 200; k < 400; ++k) hold(sim, k * kDt, kDt, full);
   EXPECT_GT(sim.trueState().q[kX], 0.2 + 0.005);
   EXPECT_GT(sim.trueState().q[kTheta], 0.001);
   ASSERT_TRUE(sim.deactivate().ok());
   const double v_before = sim.trueState().qd[kX];
-  ASSERT_TRUE(sim.write(0.0, kDt, full).ok());
+  hold(sim, 400 * kDt, kDt, full);
   // Coasting: no back-EMF braking, only friction, so the speed hardly changes in 1 ms.
   EXPECT_NEAR(sim.trueState().qd[kX], v_before, 0.05 * std::abs(v_before) + 0.01);
+}
+
+TEST(SimulatorBackend, AFrameReadAfterAStallShowsWhereTheCraneIsNow) {
+  // The crane keeps moving while the loop is stalled, under the duty last written: the
+  // first frame after a 97 ms stall must show 97 ms of motion, not 1 ms.
+  SimulatorConfig config = startingAt(Vec4(0.1, 0.0, 0.0, 0.0));
+  config.initial.qd << 0.1, 0.0, 0.0, 0.0;
+  config.friction = false;
+  config.sensors.resolution.setZero();
+  config.ideal_sensing = true;
+  SimulatorBackend sim(config);
+  ASSERT_TRUE(sim.configure().ok());
+  ASSERT_TRUE(sim.write(0.0, kDt, ActuatorCommand{}).ok());  // drives off: coasting
+  const double x_now = readFrame(sim, 0.098).q[kX];
+  EXPECT_NEAR(x_now, 0.1 + 0.1 * 0.098, 1e-4);
+  EXPECT_EQ(x_now, sim.trueState().q[kX]);
 }
 
 TEST(SimulatorBackend, ReportsLimitSwitchesBeyondTheRails) {
@@ -128,7 +150,7 @@ TEST(SimulatorBackend, PayloadMassScaleLoadsTheTrolleyDrive) {
     SimulatorBackend sim(config);
     EXPECT_TRUE(sim.configure().ok());
     EXPECT_TRUE(sim.activate().ok());
-    for (int k = 0; k < 10; ++k) EXPECT_TRUE(sim.write(k * kDt, kDt, {Vec2(1.0, 0.0)}).ok());
+    for (int k = 0; k < 10; ++k) hold(sim, k * kDt, kDt, {Vec2(1.0, 0.0)});
     return sim.trueState().q[kX] - 0.2;
   };
   EXPECT_LT(distanceAfterFullDuty(3.0), 0.8 * distanceAfterFullDuty(1.0));
@@ -158,7 +180,7 @@ TEST(SimulatorBackend, SwingImpulseRequestedFromAnotherThreadReachesThePayload) 
 }
 
 TEST(SimulatorBackend, ALongStepIsIntegratedInMillisecondSubSteps) {
-  // After a 150 ms stall the loop writes once with dt = 0.15 s: that must equal 150
+  // After a 150 ms stall the crane is advanced once by 0.15 s: that must equal 150
   // steps of 1 ms with the same duty held, not one huge (unstable) RK4 step.
   SimulatorConfig config = startingAt(Vec4(0.2, 0.5, 0.05, 0.0));
   SimulatorBackend once(config), stepped(config);
@@ -167,8 +189,8 @@ TEST(SimulatorBackend, ALongStepIsIntegratedInMillisecondSubSteps) {
     ASSERT_TRUE(sim->activate().ok());
   }
   const ActuatorCommand duty{Vec2(0.8, -0.6)};
-  ASSERT_TRUE(once.write(0.0, 0.150, duty).ok());
-  for (int k = 0; k < 150; ++k) ASSERT_TRUE(stepped.write(k * kDt, kDt, duty).ok());
+  hold(once, 0.0, 0.150, duty);
+  for (int k = 0; k < 150; ++k) hold(stepped, k * kDt, kDt, duty);
   EXPECT_LT((once.trueState().q - stepped.trueState().q).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT((once.trueState().qd - stepped.trueState().qd).cwiseAbs().maxCoeff(), 1e-10);
   EXPECT_GT(once.trueState().q[kX], 0.21);  // it did drive
@@ -177,7 +199,7 @@ TEST(SimulatorBackend, ALongStepIsIntegratedInMillisecondSubSteps) {
   SimulatorBackend coarse(config);
   ASSERT_TRUE(coarse.configure().ok());
   ASSERT_TRUE(coarse.activate().ok());
-  ASSERT_TRUE(coarse.write(0.0, 0.150, duty).ok());
+  hold(coarse, 0.0, 0.150, duty);
   EXPECT_GT(std::abs(coarse.trueState().qd[kX] - stepped.trueState().qd[kX]), 0.01);
 }
 
