@@ -269,6 +269,7 @@ void MainWindow::onFrame() {
     move_.add(drained_);
     if (view3d_) view3d_->setCraneState(drained_.back().q, drained_.back().t_s);
   }
+  if (drawing_paused_) return;
   plots_->refresh();
   if (view3d_) view3d_->update();
   measureFrameRate();

@@ -58,6 +58,9 @@ class MainWindow : public QMainWindow {
   };
   Averages averages() const;
   void resetAverages();
+  /// Benchmarks: keep draining the telemetry but draw neither plots nor 3D view, so the
+  /// loop's timing can be compared with and without the GUI's drawing in one process.
+  void setDrawingPaused(bool paused) { drawing_paused_ = paused; }
 
  public slots:
   void startRun();
@@ -103,6 +106,7 @@ class MainWindow : public QMainWindow {
   MoveTracker move_;
   FaultCode shown_fault_ = FaultCode::kNone;
   LoopState last_state_ = LoopState::kIdle;
+  bool drawing_paused_ = false;
   int frames_ = 0;
   double plot_fps_ = 0.0, gui_cpu_ = 0.0;
   double cpu_mark_s_ = 0.0;

@@ -10,6 +10,7 @@
 #include "cli/argument_parser.h"
 #include "config/gains_json.h"
 #include "config/json_file.h"
+#include "gui/drawing_ab_benchmark.h"
 #include "main_window.h"
 #include "session/runtime_session.h"
 #include "tuning/tuning_panel.h"
@@ -30,6 +31,7 @@ struct GuiOptions {
   bool no_3d = false;
   int loop_priority = 50;
   int frame_ms = 24;
+  double ab_blocks_s = 0;  ///< from --stats-after on, alternate drawing / not (benchmark)
 };
 
 ui::PresetIo presetIo() {
@@ -83,6 +85,12 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
               o.frame_ms =
                   static_cast<int>(cli::parseNumber(f, v, 10, 100, "milliseconds in [10, 100]"));
             });
+  ap.option("--ab-blocks", "S",
+            "benchmark: from --stats-after on, alternate S s of drawing and of not drawing, "
+            "and print the loop's period p99 for each at quit",
+            [&](const std::string& f, const std::string& v) {
+              o.ab_blocks_s = cli::parseNumber(f, v, 1, 600, "seconds in [1, 600]");
+            });
   ap.flag("--no-3d", "no 3D view (remote desktops without OpenGL; benchmarks)",
           [&] { o.no_3d = true; });
   ap.flag("--help", "show this help", [&] { throw cli::UsageError{ap.usage()}; });
@@ -127,10 +135,12 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
   if (o.move_after_s >= 0)
     QTimer::singleShot(static_cast<int>(o.move_after_s * 1000), &window,
                        [&] { window.tuningPanel()->requestMove(); });
+  DrawingAbBenchmark ab(window, session, o.ab_blocks_s > 0 ? o.ab_blocks_s : 1.0);
   if (o.stats_after_s > 0)
     QTimer::singleShot(static_cast<int>(o.stats_after_s * 1000), &window, [&] {
       window.resetAverages();
       session.clearLoopStatistics();
+      if (o.ab_blocks_s > 0) ab.start();
     });
   if (o.quit_after_s > 0) {
     QTimer::singleShot(static_cast<int>(o.quit_after_s * 1000), &window, [&] {
@@ -146,6 +156,7 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
           "p50 %.0f us, p99 %.0f us, max %.0f us, %llu overruns\n",
           a.seconds, a.plot_fps, a.view3d_fps, 100 * a.gui_cpu_fraction, st.period.p50_us,
           st.period.p99_us, st.period.max_us, static_cast<unsigned long long>(st.overruns));
+      if (o.ab_blocks_s > 0) std::printf("%s\n", ab.report().c_str());
       std::fflush(stdout);
       window.close();
     });
