@@ -25,6 +25,7 @@ double limitAxis(double position, double lo, double hi, double u, std::uint8_t b
 }  // namespace
 
 void SafetySupervisor::reset(double t_s) {
+  tolerated_switches_ = latched_ == FaultCode::kLimitSwitch ? closed_switches_ : 0u;
   latched_ = FaultCode::kNone;
   last_check_t_s_ = t_s;
   silence_s_ = 0.0;
@@ -40,7 +41,7 @@ FaultCode SafetySupervisor::findFault(double t_s, const SensorFrame& frame, cons
   if (silence_s_ >= limits_.sensor_timeout_s - kTimeMargin_s) return FaultCode::kSensorTimeout;
   if (frame.flags & kDeviceFault) return FaultCode::kDeviceFault;
   if (drives_active && (frame.flags & kDeviceWatchdog)) return FaultCode::kDeviceWatchdog;
-  if (frame.flags & kLimitSwitches) return FaultCode::kLimitSwitch;
+  if (frame.flags & kLimitSwitches & ~tolerated_switches_) return FaultCode::kLimitSwitch;
   if (!q.allFinite()) return FaultCode::kNonFiniteMeasurement;
   const double swing = std::max(std::abs(q[kAlpha]), std::abs(q[kBeta]));
   if (swing > limits_.swing_limit_rad) return FaultCode::kSwingLimit;
@@ -57,14 +58,35 @@ Vec2 SafetySupervisor::applyTravelLimits(const Vec4& q, const Vec2& duty,
                     kInhibitThetaNegative, kInhibitThetaPositive, inhibited)};
 }
 
+Vec2 SafetySupervisor::applyToleratedSwitches(const Vec2& duty, std::uint8_t* inhibited) const {
+  Vec2 u = duty;
+  auto cut = [&](int axis, std::uint32_t flag, bool positive, std::uint8_t bit) {
+    if ((tolerated_switches_ & flag) && (positive ? u[axis] > 0.0 : u[axis] < 0.0)) {
+      u[axis] = 0.0;
+      *inhibited |= bit;
+    }
+  };
+  cut(0, kLimitXMin, false, kInhibitXNegative);
+  cut(0, kLimitXMax, true, kInhibitXPositive);
+  cut(1, kLimitThetaMin, false, kInhibitThetaNegative);
+  cut(1, kLimitThetaMax, true, kInhibitThetaPositive);
+  return u;
+}
+
 SafetyVerdict SafetySupervisor::check(double t_s, const SensorFrame& frame, const Vec4& q,
                                       const Vec2& duty, bool drives_active) {
   silence_s_ = frame.fresh ? 0.0 : silence_s_ + std::min(t_s - last_check_t_s_, period_s_);
   last_check_t_s_ = t_s;
+  if (frame.fresh) {
+    closed_switches_ = frame.flags & kLimitSwitches;
+    tolerated_switches_ &= closed_switches_;  // one that opened is watched again
+  }
   if (latched_ == FaultCode::kNone) latch(findFault(t_s, frame, q, duty, drives_active));
   SafetyVerdict verdict;
   verdict.fault = latched_;
-  if (latched_ == FaultCode::kNone) verdict.duty = applyTravelLimits(q, duty, &verdict.inhibited);
+  if (latched_ == FaultCode::kNone)
+    verdict.duty =
+        applyToleratedSwitches(applyTravelLimits(q, duty, &verdict.inhibited), &verdict.inhibited);
   return verdict;
 }
 

@@ -7,6 +7,12 @@
 // position or duty, |alpha| or |beta| beyond swing_limit_rad. The first reason is
 // kept until reset.
 //
+// Driving off a limit switch: reset() of a limit-switch fault tolerates the switches
+// that were closed then. While such a switch stays closed, only the duty that would
+// drive the axis further onto it is cut (as at a travel limit), so the operator can
+// drive back off it. Once that switch opens it is no longer tolerated; a switch that
+// closes afresh, or any other fault, latches as before.
+//
 // Software travel limits do not latch: at or beyond a limit, the duty that would
 // drive the axis further out is cut to zero, so the trolley or jib stops there
 // (back-EMF braking of the shorted drive) and can still be driven back inside.
@@ -81,12 +87,16 @@ class SafetySupervisor {
   FaultCode findFault(double t_s, const SensorFrame& frame, const Vec4& q, const Vec2& duty,
                       bool drives_active) const;
   Vec2 applyTravelLimits(const Vec4& q, const Vec2& duty, std::uint8_t* inhibited) const;
+  /// Cuts the duty that would drive further onto a tolerated (closed) limit switch.
+  Vec2 applyToleratedSwitches(const Vec2& duty, std::uint8_t* inhibited) const;
 
   SafetyLimits limits_;
   FaultCode latched_ = FaultCode::kNone;
   double period_s_;
   double last_check_t_s_ = 0.0;
-  double silence_s_ = 0.0;  ///< executed time since the last fresh frame
+  double silence_s_ = 0.0;                ///< executed time since the last fresh frame
+  std::uint32_t closed_switches_ = 0;     ///< limit-switch flags of the last fresh frame
+  std::uint32_t tolerated_switches_ = 0;  ///< closed at a reset of a limit-switch fault
 };
 
 }  // namespace cranelab

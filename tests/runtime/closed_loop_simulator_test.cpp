@@ -56,6 +56,31 @@ TEST(ClosedLoopSimulator, StaysAtTheSetPointOnceThere) {
   EXPECT_NEAR(at_60s[kTheta] * 180.0 / M_PI, 135.0, 0.05);
 }
 
+TEST(ClosedLoopSimulator, AfterResetTheTrolleyIsDrivenBackOffALimitSwitch) {
+  SimulatorConfig sim_config;
+  sim_config.initial.q << 0.61, 0.0, 0.0, 0.0;  // on the outer switch (closes at 0.60 m)
+  SimulatorBackend sim(sim_config);
+  test::Recorder recorder(8001);
+  LoopConfig config;
+  config.timing = LoopTiming::kFreeRun;
+  config.max_steps = 8001;
+  config.observer = &recorder;
+  ControlLoop loop(sim, config, RuntimeParameters{});  // target 0.3 m / 135 deg
+  recorder.on_step = [&](const TelemetrySample& s, const RuntimeParameters&) {
+    if (s.step == 100) loop.reset();  // the operator resets while on the switch
+    if (s.step == 200) loop.start();
+  };
+  loop.start();  // refused: the switch latches a fault in the first step
+  ASSERT_TRUE(loop.launch().ok());
+  loop.waitUntilFinished();
+  ASSERT_EQ(recorder.samples.size(), 8001u);
+  EXPECT_EQ(recorder.samples[50].fault, FaultCode::kLimitSwitch);
+  const TelemetrySample& end = recorder.samples.back();
+  EXPECT_EQ(end.fault, FaultCode::kNone);
+  EXPECT_EQ(end.state, LoopState::kRunning);
+  EXPECT_NEAR(end.q[kX], 0.3, 0.005);  // driven back off the switch, to the target
+}
+
 // With ideal sensing the loop computes what the offline simulation computes, step
 // for step; only the ISMC integral differs (trapezoid here, integrated with the plant
 // by RK4 there), which leaves differences far below a micrometre.

@@ -72,6 +72,46 @@ TEST(SafetySupervisor, LimitSwitchAndDeviceFlagsLatch) {
             FaultCode::kDeviceFault);
 }
 
+TEST(SafetySupervisor, AfterResetTheAxisCanBeDrivenOffTheSwitchButNotFurtherOn) {
+  SafetySupervisor safety;
+  safety.reset(0.0);
+  ASSERT_EQ(safety.check(0.001, freshFrame(kLimitXMax), kInside, Vec2(0.5, 0.0)).fault,
+            FaultCode::kLimitSwitch);
+  safety.reset(0.002);  // the operator resets while the trolley sits on the switch
+  SafetyVerdict v = safety.check(0.003, freshFrame(kLimitXMax), kInside, Vec2(0.5, 0.3));
+  ASSERT_TRUE(v.ok());
+  EXPECT_EQ(v.duty, Vec2(0.0, 0.3));  // further onto the switch: cut; the jib is free
+  EXPECT_TRUE(v.inhibited & kInhibitXPositive);
+  v = safety.check(0.004, freshFrame(kLimitXMax), kInside, Vec2(-0.5, 0.0));
+  ASSERT_TRUE(v.ok());
+  EXPECT_EQ(v.duty, Vec2(-0.5, 0.0));  // back off it: allowed
+  // Another switch closing is a fault at once.
+  EXPECT_EQ(
+      safety.check(0.005, freshFrame(kLimitXMax | kLimitThetaMin), kInside, Vec2::Zero()).fault,
+      FaultCode::kLimitSwitch);
+}
+
+TEST(SafetySupervisor, ASwitchThatOpenedAfterTheResetIsWatchedAgain) {
+  SafetySupervisor safety;
+  safety.reset(0.0);
+  ASSERT_FALSE(safety.check(0.001, freshFrame(kLimitXMin), kInside, Vec2::Zero()).ok());
+  safety.reset(0.002);
+  ASSERT_TRUE(safety.check(0.003, freshFrame(kLimitXMin), kInside, Vec2(0.5, 0.0)).ok());
+  ASSERT_TRUE(safety.check(0.004, freshFrame(), kInside, Vec2(0.5, 0.0)).ok());  // off it
+  EXPECT_EQ(safety.check(0.005, freshFrame(kLimitXMin), kInside, Vec2::Zero()).fault,
+            FaultCode::kLimitSwitch);
+}
+
+TEST(SafetySupervisor, AResetOfAnotherFaultToleratesNoSwitch) {
+  SafetySupervisor safety;
+  safety.reset(0.0);
+  safety.latch(FaultCode::kEmergencyStop);
+  ASSERT_FALSE(safety.check(0.001, freshFrame(kLimitXMax), kInside, Vec2::Zero()).ok());
+  safety.reset(0.002);
+  EXPECT_EQ(safety.check(0.003, freshFrame(kLimitXMax), kInside, Vec2::Zero()).fault,
+            FaultCode::kLimitSwitch);
+}
+
 TEST(SafetySupervisor, SensorWatchdogFiresAtTwentyMillisecondsOfSilence) {
   SafetySupervisor safety;
   safety.reset(0.0);
