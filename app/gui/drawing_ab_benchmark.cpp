@@ -54,6 +54,10 @@ std::string DrawingAbBenchmark::report() const {
                 "%.0f us (difference %+.0f us)",
                 p99_drawing_us_.size(), p99_paused_us_.size(), seconds, median(p99_drawing_us_),
                 median(p99_paused_us_), median(p99_drawing_us_) - median(p99_paused_us_));
+  if (p99_drawing_us_.empty() || p99_paused_us_.empty())
+    std::snprintf(line, sizeof line,
+                  "drawing vs not: n/a, the run ended before one block of each kind (%.0f s)",
+                  seconds);
   return std::string(line) + "\n  per block, drawing: " + join(p99_drawing_us_) +
          "\n  per block, not drawing: " + join(p99_paused_us_);
 }

@@ -25,10 +25,12 @@ bool axisInhibited(std::uint8_t bits, int i) {
   return (bits & mask) != 0;
 }
 
-/// The configured estimator, with the backend's encoder counts where none is configured.
+/// The configured estimator, with the backend's encoder counts for x and theta where
+/// none is configured. Not for alpha and beta: a swing turns round within one count,
+/// where a count-interval speed would be up to 4x too small.
 EstimatorConfig withBackendCounts(EstimatorConfig config, const HardwareInterface& hw) {
   const Vec4 counts = hw.encoderResolution();
-  for (int i = 0; i < 4; ++i)
+  for (int i : {kX, kTheta})
     if (config.count_size[i] <= 0.0) config.count_size[i] = std::max(0.0, counts[i]);
   return config;
 }
@@ -49,7 +51,7 @@ LoopCore::LoopCore(HardwareInterface& hw, const LoopConfig& config,
 }
 
 void LoopCore::begin(double t_s) {
-  supervisor_.reset(t_s);
+  supervisor_.restart(t_s);
   have_position_ = false;
 }
 

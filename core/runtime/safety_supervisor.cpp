@@ -25,10 +25,16 @@ double limitAxis(double position, double lo, double hi, double u, std::uint8_t b
 }  // namespace
 
 void SafetySupervisor::reset(double t_s) {
-  tolerated_switches_ = latched_ == FaultCode::kLimitSwitch ? closed_switches_ : 0u;
+  tolerated_switches_ =
+      latched_ == FaultCode::kLimitSwitch ? latched_switches_ & closed_switches_ : 0u;
   latched_ = FaultCode::kNone;
   last_check_t_s_ = t_s;
   silence_s_ = 0.0;
+}
+
+void SafetySupervisor::restart(double t_s) {
+  latched_ = FaultCode::kNone;
+  reset(t_s);
 }
 
 void SafetySupervisor::latch(FaultCode code) {
@@ -81,7 +87,10 @@ SafetyVerdict SafetySupervisor::check(double t_s, const SensorFrame& frame, cons
     closed_switches_ = frame.flags & kLimitSwitches;
     tolerated_switches_ &= closed_switches_;  // one that opened is watched again
   }
-  if (latched_ == FaultCode::kNone) latch(findFault(t_s, frame, q, duty, drives_active));
+  if (latched_ == FaultCode::kNone) {
+    latch(findFault(t_s, frame, q, duty, drives_active));
+    if (latched_ == FaultCode::kLimitSwitch) latched_switches_ = closed_switches_;
+  }
   SafetyVerdict verdict;
   verdict.fault = latched_;
   if (latched_ == FaultCode::kNone)

@@ -8,10 +8,10 @@
 // kept until reset.
 //
 // Driving off a limit switch: reset() of a limit-switch fault tolerates the switches
-// that were closed then. While such a switch stays closed, only the duty that would
-// drive the axis further onto it is cut (as at a travel limit), so the operator can
-// drive back off it. Once that switch opens it is no longer tolerated; a switch that
-// closes afresh, or any other fault, latches as before.
+// that caused it, if they are still closed (not one that closed later). While such a switch stays
+// closed, only the duty that would drive the axis further onto it is cut (as at a travel limit), so
+// the operator can drive back off it. Once that switch opens it is no longer tolerated; a switch
+// that closes afresh, or any other fault, latches as before.
 //
 // Software travel limits do not latch: at or beyond a limit, the duty that would
 // drive the axis further out is cut to zero, so the trolley or jib stops there
@@ -69,8 +69,12 @@ class SafetySupervisor {
   void setLimits(const SafetyLimits& limits) { limits_ = limits; }
   const SafetyLimits& limits() const { return limits_; }
 
-  /// Clears the latch and restarts the frame watchdog at loop time t_s.
+  /// The operator's reset: clears the latch and restarts the frame watchdog at loop time
+  /// t_s. After a limit-switch fault, the switches that caused it and are still closed
+  /// are tolerated (see above).
   void reset(double t_s);
+  /// A new run: as reset(), but tolerates no switch (nobody has acknowledged anything).
+  void restart(double t_s);
   /// Latches a fault found elsewhere; ignored when one is already latched.
   void latch(FaultCode code);
   FaultCode latched() const { return latched_; }
@@ -96,7 +100,8 @@ class SafetySupervisor {
   double last_check_t_s_ = 0.0;
   double silence_s_ = 0.0;                ///< executed time since the last fresh frame
   std::uint32_t closed_switches_ = 0;     ///< limit-switch flags of the last fresh frame
-  std::uint32_t tolerated_switches_ = 0;  ///< closed at a reset of a limit-switch fault
+  std::uint32_t latched_switches_ = 0;    ///< the closed ones when a switch fault latched
+  std::uint32_t tolerated_switches_ = 0;  ///< those of them still closed at the reset
 };
 
 }  // namespace cranelab

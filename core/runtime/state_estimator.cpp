@@ -15,6 +15,7 @@ void StateEstimator::reset(const Vec4& q) {
   estimate_.qd.setZero();
   last_reading_ = q;
   dwell_s_.setZero();
+  last_step_sign_.setZero();
 }
 
 void StateEstimator::prepareGains(double dt) {
@@ -57,10 +58,14 @@ void StateEstimator::applyCountInterval(int axis, double reading, double dt) {
     return;
   }
   const bool one_count = std::abs(std::abs(change) - count) < 0.5 * count;
-  if (slow && one_count) {
+  // A reversal within one count says nothing about the speed: keep the observer's.
+  const bool same_way =
+      last_step_sign_[axis] == 0.0 || (change > 0.0) == (last_step_sign_[axis] > 0.0);
+  if (slow && one_count && same_way) {
     v = change / dwell_s_[axis];
     position_[axis] = reading;
   }
+  last_step_sign_[axis] = change > 0.0 ? 1.0 : -1.0;
   last_reading_[axis] = reading;
   dwell_s_[axis] = 0.0;
 }

@@ -23,8 +23,10 @@
 // means a speed of about c / D, while the observer alone would answer the step
 // with a velocity pulse of about c w / e (0.9 mm/s for 10 um at 40 Hz). That pulse,
 // times the drives' back-EMF compensation, is enough to break static friction and
-// creep a resting trolley. So after such a dwell the velocity is set to c / D, and
-// while the reading dwells longer than e / w its magnitude is bounded by c / dwell.
+// creep a resting trolley. So after such a dwell the velocity is set to c / D (unless
+// the step reverses the previous one: a turn within one count says nothing about the
+// speed), and while the reading dwells longer than e / w its magnitude is bounded by
+// c / dwell. The loop fills the counts for x and theta only.
 #include "dynamics/types.h"
 
 namespace cranelab {
@@ -55,14 +57,15 @@ class StateEstimator {
   void applyCountInterval(int axis, double reading, double dt);
 
   EstimatorConfig config_;
-  Vec4 position_ = Vec4::Zero();       ///< observer's position state x
-  CraneState estimate_;                ///< what the controller gets
-  double gains_dt_ = -1.0;             ///< dt the gains below were computed for
-  Vec4 position_gain_ = Vec4::Zero();  ///< a
-  Vec4 velocity_gain_ = Vec4::Zero();  ///< b / T
-  Vec4 slow_dwell_s_ = Vec4::Zero();   ///< e / w: beyond it a one-count step means slow motion
-  Vec4 last_reading_ = Vec4::Zero();   ///< the reading the dwell is measured on
-  Vec4 dwell_s_ = Vec4::Zero();        ///< time the reading has not changed
+  Vec4 position_ = Vec4::Zero();        ///< observer's position state x
+  CraneState estimate_;                 ///< what the controller gets
+  double gains_dt_ = -1.0;              ///< dt the gains below were computed for
+  Vec4 position_gain_ = Vec4::Zero();   ///< a
+  Vec4 velocity_gain_ = Vec4::Zero();   ///< b / T
+  Vec4 slow_dwell_s_ = Vec4::Zero();    ///< e / w: beyond it a one-count step means slow motion
+  Vec4 last_reading_ = Vec4::Zero();    ///< the reading the dwell is measured on
+  Vec4 dwell_s_ = Vec4::Zero();         ///< time the reading has not changed
+  Vec4 last_step_sign_ = Vec4::Zero();  ///< direction of the last count change; 0 = none yet
 };
 
 }  // namespace cranelab

@@ -112,6 +112,22 @@ TEST(SafetySupervisor, AResetOfAnotherFaultToleratesNoSwitch) {
             FaultCode::kLimitSwitch);
 }
 
+TEST(SafetySupervisor, ANewRunToleratesNoSwitchAndALaterSwitchIsNotTolerated) {
+  SafetySupervisor safety;
+  safety.reset(0.0);
+  ASSERT_FALSE(safety.check(0.001, freshFrame(kLimitXMax), kInside, Vec2::Zero()).ok());
+  ASSERT_FALSE(safety.check(0.002, freshFrame(kLimitXMax | kLimitThetaMax), kInside,
+                            Vec2::Zero())
+                   .ok());  // the jib coasted onto its switch after the fault latched
+  safety.reset(0.003);      // tolerates x-max, which caused the fault, not theta-max
+  EXPECT_EQ(
+      safety.check(0.004, freshFrame(kLimitXMax | kLimitThetaMax), kInside, Vec2::Zero()).fault,
+      FaultCode::kLimitSwitch);
+  safety.restart(0.005);  // a new run: nobody acknowledged the switch
+  EXPECT_EQ(safety.check(0.006, freshFrame(kLimitXMax), kInside, Vec2::Zero()).fault,
+            FaultCode::kLimitSwitch);
+}
+
 TEST(SafetySupervisor, SensorWatchdogFiresAtTwentyMillisecondsOfSilence) {
   SafetySupervisor safety;
   safety.reset(0.0);

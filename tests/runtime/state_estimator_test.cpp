@@ -126,12 +126,29 @@ TEST(StateEstimator, AVelocityDecaysAsOneCountPerDwellOnceTheAxisStops) {
 
 TEST(StateEstimator, CountsOnlyChangeTheAxesThatHaveThem) {
   StateEstimator plain, counted(quantisedX());
-  const Vec4 velocity(0.0, 0.2, 0.1, 0.05);  // x still; the others exact and moving
   for (StateEstimator* e : {&plain, &counted}) {
     e->reset(Vec4::Zero());
-    for (int k = 1; k <= 300; ++k) e->update(velocity * (k * kDt), kDt);
+    for (int k = 1; k <= 300; ++k) {
+      const double x = k > 200 ? kCount : 0.0;  // x: one slow count at 200 ms
+      e->update(Vec4(x, 0.2 * k * kDt, 0.1 * k * kDt, 0.05 * k * kDt), kDt);
+    }
   }
-  EXPECT_EQ(plain.estimate().qd, counted.estimate().qd);
+  EXPECT_NE(plain.estimate().qd[kX], counted.estimate().qd[kX]);
+  EXPECT_EQ(plain.estimate().qd.tail<3>(), counted.estimate().qd.tail<3>());
+}
+
+TEST(StateEstimator, AOneCountReversalKeepsTheObserversVelocity) {
+  StateEstimator estimator(quantisedX());
+  estimator.reset(Vec4::Zero());
+  peakSpeedHolding(estimator, 0.0, 99);
+  estimator.update(Vec4(kCount, 0, 0, 0), kDt);  // up one count after 100 ms: slow motion
+  ASSERT_NEAR(estimator.estimate().qd[kX], kCount / 0.1, 1e-12);
+  peakSpeedHolding(estimator, kCount, 99);
+  estimator.update(Vec4::Zero(), kDt);  // back down after another 100 ms: a turn
+  // Not -c/D (which would claim a steady speed downwards): the observer's answer.
+  const double v = estimator.estimate().qd[kX];
+  EXPECT_LT(v, 0.0);
+  EXPECT_GT(std::abs(v + kCount / 0.1), 1e-5);
 }
 
 }  // namespace
