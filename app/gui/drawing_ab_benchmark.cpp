@@ -10,8 +10,7 @@
 
 namespace cranelab::gui {
 namespace {
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
+double median(std::vector<double> v) {  // v not empty
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
@@ -49,15 +48,18 @@ void DrawingAbBenchmark::endBlock() {
 std::string DrawingAbBenchmark::report() const {
   const double seconds = timer_->interval() / 1000.0;
   char line[256];
-  std::snprintf(line, sizeof line,
-                "drawing vs not, %zu + %zu blocks of %.0f s: loop period p99 median %.0f vs "
-                "%.0f us (difference %+.0f us)",
-                p99_drawing_us_.size(), p99_paused_us_.size(), seconds, median(p99_drawing_us_),
-                median(p99_paused_us_), median(p99_drawing_us_) - median(p99_paused_us_));
-  if (p99_drawing_us_.empty() || p99_paused_us_.empty())
+  if (p99_drawing_us_.empty() || p99_paused_us_.empty()) {
     std::snprintf(line, sizeof line,
                   "drawing vs not: n/a, the run ended before one block of each kind (%.0f s)",
                   seconds);
+    return line;
+  }
+  const double drawing = median(p99_drawing_us_), paused = median(p99_paused_us_);
+  std::snprintf(line, sizeof line,
+                "drawing vs not, %zu + %zu blocks of %.0f s: loop period p99 median %.0f vs "
+                "%.0f us (difference %+.0f us)",
+                p99_drawing_us_.size(), p99_paused_us_.size(), seconds, drawing, paused,
+                drawing - paused);
   return std::string(line) + "\n  per block, drawing: " + join(p99_drawing_us_) +
          "\n  per block, not drawing: " + join(p99_paused_us_);
 }

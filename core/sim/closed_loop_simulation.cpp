@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sim/rk4.h"
 
 namespace cranelab {
 namespace {
@@ -35,22 +34,11 @@ std::string ClosedLoopSimulation::stateProblem(const CraneState& x) const {
 CraneState ClosedLoopSimulation::advance(const CraneState& x, ControllerState* z,
                                          const HeldInput& in) const {
   const Vec2 setpoint = config_.setpoint;
-  auto step = [&](const CraneState& from, const StuckAxes& stuck) {
-    auto f = [&](double, const Vec10& y) {
-      const CraneState s{y.segment<4>(0), y.segment<4>(4)};
-      Vec10 dy;
-      dy << s.qd, plant_.acceleration(s, in, stuck), SlidingModeController::stateRate(s, setpoint);
-      return dy;
-    };
-    Vec10 y;
-    y << from.q, from.qd, z->integral_error;
-    return rk4Step<10>(f, 0.0, y, config_.dt_s).eval();
-  };
-  Vec10 next = step(x, {});
-  const CraneState free_end{next.segment<4>(0), next.segment<4>(4)};
-  // Static friction may hold an axis that the unconstrained step would creep (plant.h).
-  if (const StuckAxes stuck = plant_.stuckAxes(x, free_end, in, config_.dt_s); stuck.any())
-    next = step(Plant::atRest(x, stuck), stuck);
+  Vec10 y;
+  y << x.q, x.qd, z->integral_error;
+  const Vec10 next = plant_.stepWith<10>(y, in, config_.dt_s, [&](const CraneState& s) {
+    return SlidingModeController::stateRate(s, setpoint);
+  });
   z->integral_error = next.tail<2>();
   return {next.segment<4>(0), next.segment<4>(4)};
 }

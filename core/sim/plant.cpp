@@ -4,7 +4,6 @@
 
 #include "dynamics/forward_dynamics.h"
 #include "dynamics/friction.h"
-#include "sim/rk4.h"
 
 namespace cranelab {
 
@@ -35,7 +34,9 @@ StuckAxes Plant::stuckAxes(const CraneState& start, const CraneState& free_end, 
   // Hold every candidate whose holding force is within mu; if one exceeds it, release
   // the one that exceeds it most (it slips) and ask again for the other.
   while (stuck.any()) {
-    const CraneState rest = atRest(start, stuck);
+    CraneState rest = start;
+    for (int i = 0; i < 2; ++i)
+      if (stuck.held[i]) rest.qd[i] = 0.0;
     const Vec2 hold =
         heldForwardDynamics(*model_, rest.q, rest.qd, appliedForce(in, actuated(rest.qd)), stuck)
             .holding_force;
@@ -51,12 +52,6 @@ StuckAxes Plant::stuckAxes(const CraneState& start, const CraneState& free_end, 
   return stuck;
 }
 
-CraneState Plant::atRest(CraneState x, const StuckAxes& stuck) {
-  for (int i = 0; i < 2; ++i)
-    if (stuck.held[i]) x.qd[i] = 0.0;
-  return x;
-}
-
 HeldInput Plant::holdDemand(const Vec2& demand, const CraneState& x) const {
   HeldInput in;
   in.duty = actuators_.dutyFor(demand, actuated(x.qd));
@@ -65,22 +60,11 @@ HeldInput Plant::holdDemand(const Vec2& demand, const CraneState& x) const {
 }
 
 CraneState Plant::step(const CraneState& x, const HeldInput& in, double h) const {
-  using Vec8 = Eigen::Matrix<double, 8, 1>;
-  auto advance = [&](const CraneState& from, const StuckAxes& stuck) {
-    auto f = [&](double, const Vec8& y) {
-      const CraneState s{y.head<4>(), y.tail<4>()};
-      Vec8 dy;
-      dy << s.qd, acceleration(s, in, stuck);
-      return dy;
-    };
-    Vec8 y;
-    y << from.q, from.qd;
-    const Vec8 next = rk4Step<8>(f, 0.0, y, h);
-    return CraneState{next.head<4>(), next.tail<4>()};
-  };
-  const CraneState free_end = advance(x, {});
-  const StuckAxes stuck = stuckAxes(x, free_end, in, h);
-  return stuck.any() ? advance(atRest(x, stuck), stuck) : free_end;
+  Eigen::Matrix<double, 8, 1> y;
+  y << x.q, x.qd;
+  const Eigen::Matrix<double, 8, 1> next =
+      stepWith<8>(y, in, h, [](const CraneState&) { return Eigen::Matrix<double, 0, 1>(); });
+  return {next.head<4>(), next.tail<4>()};
 }
 
 }  // namespace cranelab

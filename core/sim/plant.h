@@ -6,6 +6,7 @@
 #include "dynamics/actuator.h"
 #include "dynamics/plant_model.h"
 #include "dynamics/stiction.h"
+#include "sim/rk4.h"
 
 namespace cranelab {
 
@@ -29,6 +30,21 @@ class Plant {
   Vec2 appliedForce(const HeldInput& in, const Vec2& qd_a) const;
   /// q'' at the state under the held input; the `stuck` axes are held at rest.
   Vec4 acceleration(const CraneState& x, const HeldInput& in, const StuckAxes& stuck = {}) const;
+  /// Duty and force to hold for a controller demand at the current state.
+  HeldInput holdDemand(const Vec2& demand, const CraneState& x) const;
+  /// Advance the mechanical state by one RK4 step of h seconds, with stick-slip friction.
+  CraneState step(const CraneState& x, const HeldInput& in, double h) const;
+  /// The same step for y = [q; q'; z], where z holds N - 8 states integrated with the
+  /// plant in the same RK4 step (e.g. the ISMC integral): z' = extra_rate(state).
+  template <int N, typename ExtraRate>
+  Eigen::Matrix<double, N, 1> stepWith(const Eigen::Matrix<double, N, 1>& y, const HeldInput& in,
+                                       double h, const ExtraRate& extra_rate) const;
+
+  const PlantModel& model() const { return *model_; }
+  const Actuators& actuators() const { return actuators_; }
+  const PlantConfig& config() const { return config_; }
+
+ private:
   /// Actuated axes that static friction holds over a step of h seconds from `start`,
   /// given where the step ends without holding (`free_end`). Candidates are the axes at
   /// rest, those whose velocity changed sign, and those that the deceleration at the
@@ -37,21 +53,38 @@ class Plant {
   /// None when friction is off.
   StuckAxes stuckAxes(const CraneState& start, const CraneState& free_end, const HeldInput& in,
                       double h) const;
-  /// `x` with the stuck axes' velocities set to zero.
-  static CraneState atRest(CraneState x, const StuckAxes& stuck);
-  /// Duty and force to hold for a controller demand at the current state.
-  HeldInput holdDemand(const Vec2& demand, const CraneState& x) const;
-  /// Advance the mechanical state by one RK4 step of h seconds, with stick-slip friction.
-  CraneState step(const CraneState& x, const HeldInput& in, double h) const;
 
-  const PlantModel& model() const { return *model_; }
-  const Actuators& actuators() const { return actuators_; }
-  const PlantConfig& config() const { return config_; }
-
- private:
   PlantConfig config_;
   std::unique_ptr<PlantModel> model_;
   Actuators actuators_;
 };
+
+template <int N, typename ExtraRate>
+Eigen::Matrix<double, N, 1> Plant::stepWith(const Eigen::Matrix<double, N, 1>& y,
+                                            const HeldInput& in, double h,
+                                            const ExtraRate& extra_rate) const {
+  using VecN = Eigen::Matrix<double, N, 1>;
+  auto state = [](const VecN& v) {
+    return CraneState{v.template head<4>(), v.template segment<4>(4)};
+  };
+  auto advance = [&](const VecN& from, const StuckAxes& stuck) {
+    auto f = [&](double, const VecN& v) {
+      const CraneState s = state(v);
+      VecN dy;
+      dy.template head<4>() = s.qd;
+      dy.template segment<4>(4) = acceleration(s, in, stuck);
+      if constexpr (N > 8) dy.template tail<N - 8>() = extra_rate(s);
+      return dy;
+    };
+    return rk4Step<N>(f, 0.0, from, h).eval();
+  };
+  const VecN free_end = advance(y, {});
+  const StuckAxes stuck = stuckAxes(state(y), state(free_end), in, h);
+  if (!stuck.any()) return free_end;
+  VecN at_rest = y;  // the held axes start the step at rest and stay there
+  for (int i = 0; i < 2; ++i)
+    if (stuck.held[i]) at_rest[4 + i] = 0.0;
+  return advance(at_rest, stuck);
+}
 
 }  // namespace cranelab
