@@ -168,6 +168,7 @@ int runRealTime(const std::vector<std::string>& args, std::ostream& out, std::os
   config.loop.timing = o.free_run ? LoopTiming::kFreeRun : LoopTiming::kRealTime;
   // A free-running FIFO thread would starve the machine: normal scheduling there.
   config.loop.realtime_priority = o.free_run ? 0 : o.priority;
+  config.loop.free_run_waits_for_telemetry = o.free_run;  // the recording keeps every step
   app::RuntimeSession session(config);
   if (!o.record_path.empty()) session.recordNextRunTo(o.record_path);
   session.setParameters(o.params);
@@ -180,8 +181,10 @@ int runRealTime(const std::vector<std::string>& args, std::ostream& out, std::os
     return 4;
   }
   // Let the link settle with the drives off: idle steps send zero commands, which feed
-  // the device's watchdog, so its flag is clear when the drives come on.
-  const auto settle_until = std::chrono::steady_clock::now() + std::chrono::milliseconds(300);
+  // the device's watchdog, so its flag is clear when the drives come on. The simulator
+  // has no watchdog (and in free-run 300 ms would be minutes of idle loop time).
+  const auto settle_until =
+      std::chrono::steady_clock::now() + std::chrono::milliseconds(o.backend == "sim" ? 0 : 300);
   while (std::chrono::steady_clock::now() < settle_until) {
     std::vector<TelemetrySample> discard;
     session.drainTelemetry(&discard);

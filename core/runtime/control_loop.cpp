@@ -109,8 +109,13 @@ void ControlLoop::afterStep(std::uint64_t step, std::int64_t period_ns, std::uin
   TelemetrySample sample = core_.sample();
   sample.step = step;
   sample.loop_period_us = static_cast<float>(static_cast<double>(period_ns) / 1000.0);
-  if (config_.telemetry_decimation <= 1 || step % config_.telemetry_decimation == 0)
+  if (config_.telemetry_decimation <= 1 || step % config_.telemetry_decimation == 0) {
+    const bool wait =
+        config_.free_run_waits_for_telemetry && config_.timing == LoopTiming::kFreeRun;
+    if (wait)
+      while (telemetry_.full() && !quit_.load(std::memory_order_acquire)) std::this_thread::yield();
     telemetry_.push(sample);
+  }
   if (config_.observer != nullptr) config_.observer->onStep(sample, parameters_.current());
   if (step % kCpuTimeEverySteps == 0) loop_status_.thread_cpu_s = threadCpuSeconds();
   publishStatus(step + 1, false);

@@ -42,6 +42,10 @@ struct LoopConfig {
   const VelocitySource* velocity_source = nullptr;
   std::size_t telemetry_capacity = 1u << 14;  ///< rounded up to a power of two
   std::uint32_t telemetry_decimation = 1;     ///< push every N-th step
+  /// Free-run only: when the telemetry ring is full, wait for the consumer instead of
+  /// dropping the sample (batch runs that record every step). Needs a consumer that
+  /// drains the ring; ignored in real time, where the loop never waits.
+  bool free_run_waits_for_telemetry = false;
   /// SCHED_FIFO priority for the loop thread (1..99); 0 keeps the default scheduler.
   int realtime_priority = 0;
   LoopObserver* observer = nullptr;  ///< not owned; called every step

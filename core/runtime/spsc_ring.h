@@ -40,6 +40,14 @@ class SpscRing {
     return true;
   }
 
+  /// Producer only: whether a push now would be refused.
+  bool full() {
+    const std::uint64_t head = head_.load(std::memory_order_relaxed);
+    if (head - cached_tail_ < capacity_) return false;
+    cached_tail_ = tail_.load(std::memory_order_acquire);
+    return head - cached_tail_ == capacity_;
+  }
+
   /// Consumer only. False when the ring is empty.
   bool pop(T* out) {
     const std::uint64_t tail = tail_.load(std::memory_order_relaxed);

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <thread>
+#include <vector>
 
 #include "fake_backend.h"
 #include "recorder.h"
@@ -88,6 +89,41 @@ TEST(LoopTiming, ClearStatisticsStartsTheHistogramsAfresh) {
   ASSERT_TRUE(loop.launch().ok());
   loop.waitUntilFinished();
   EXPECT_EQ(loop.status().period.count, 100u);  // steps 900 .. 999
+}
+
+TEST(LoopTiming, AFreeRunThatWaitsForTheConsumerDropsNoSample) {
+  // A slow consumer (a recorder writing to disk) against a loop far faster than it:
+  // with free_run_waits_for_telemetry every step arrives, in order.
+  test::FakeBackend backend;
+  LoopConfig config = test::freeRun(20000);
+  config.telemetry_capacity = 256;
+  config.free_run_waits_for_telemetry = true;
+  ControlLoop loop(backend, config);
+  ASSERT_TRUE(loop.launch().ok());
+  std::vector<std::uint64_t> steps;
+  TelemetrySample batch[64];
+  while (loop.status().worker_running || loop.telemetry().size() > 0) {
+    const std::size_t n = loop.telemetry().popMany(batch, 64);
+    for (std::size_t i = 0; i < n; ++i) steps.push_back(batch[i].step);
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  loop.waitUntilFinished();
+  EXPECT_EQ(loop.status().telemetry_dropped, 0u);
+  ASSERT_EQ(steps.size(), 20000u);
+  for (std::size_t k = 0; k < steps.size(); ++k) ASSERT_EQ(steps[k], k);
+}
+
+TEST(LoopTiming, AFreeRunThatWaitsEndsOnShutdownEvenWithoutAConsumer) {
+  test::FakeBackend backend;
+  LoopConfig config = test::freeRun(0);  // until shutdown
+  config.telemetry_capacity = 64;
+  config.free_run_waits_for_telemetry = true;
+  ControlLoop loop(backend, config);
+  ASSERT_TRUE(loop.launch().ok());
+  while (loop.telemetry().size() < 64) std::this_thread::yield();  // full, nobody drains
+  loop.shutdown();                                                 // must not hang in the wait
+  EXPECT_FALSE(loop.status().worker_running);
+  EXPECT_LE(loop.status().steps, 66u);
 }
 
 }  // namespace
