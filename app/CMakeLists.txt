@@ -13,10 +13,13 @@ add_library(cranelab_app STATIC
   config/parameters_json.cpp
   gui/drawing_ab_benchmark.cpp
   gui/gui_app.cpp
+  output/atomic_file.cpp
   output/report_json.cpp
+  output/row_file.cpp
   output/trajectory_csv.cpp
   recording/run_recorder.cpp
   session/runtime_session.cpp
+  signals/stop_signals.cpp
 )
 target_include_directories(cranelab_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cranelab_app PUBLIC cranelab_core cranelab_runtime cranelab_ui cranelab_ui_view3d

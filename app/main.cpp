@@ -7,10 +7,20 @@
 #include "cli/command_dispatch.h"
 #include "gui/gui_app.h"
 
+namespace {
+/// The GUI is the default command: `cranelab --no-3d` means `cranelab gui --no-3d`. Only
+/// the top-level --help/-h/--version are not GUI options.
+bool isGuiCommand(const std::vector<std::string>& args) {
+  if (args.empty() || args[0] == "gui") return true;
+  const std::string& first = args[0];
+  return first.rfind("-", 0) == 0 && first != "--help" && first != "-h" && first != "--version";
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "gui") {
-    if (!args.empty()) args.erase(args.begin());
+  if (isGuiCommand(args)) {
+    if (!args.empty() && args[0] == "gui") args.erase(args.begin());
     return cranelab::gui::runGui(argc > 0 ? 1 : 0, argv, args);
   }
   return cranelab::cli::dispatch(args, std::cout, std::cerr);

@@ -11,6 +11,7 @@ add_library(cranelab_ui STATIC
   ui_settings.cpp
   panels/connection_panel.cpp
   panels/metrics_panel.cpp
+  panels/recording_banner.cpp
   panels/run_controls.cpp
   panels/simulator_panel.cpp
   plots/live_plot_panel.cpp

@@ -25,6 +25,7 @@
 #include "emergency_stop_keys.h"
 #include "panels/connection_panel.h"
 #include "panels/metrics_panel.h"
+#include "panels/recording_banner.h"
 #include "panels/run_controls.h"
 #include "panels/simulator_panel.h"
 #include "plots/live_plot_panel.h"
@@ -63,10 +64,14 @@ MainWindow::MainWindow(RuntimeLink& link, PresetIo presets, const MainWindowOpti
   buildMenus();
   installShortcuts();
   wireSignals();
+  wireRecording();
   resize(1500, 950);
   if (options_.restore_settings) restoreSettings();
   link_.setParameters(tuning_->parameters());
   if (options_.connect_simulator && !connection_->serialSelected()) connectSimulator();
+  checkRecordingFolder();
+  if (!settings_problems_.isEmpty())
+    statusBar()->showMessage(tr("Settings: %1").arg(settings_problems_.join(" | ")), 30000);
 
   frame_timer_ = new QTimer(this);
   frame_timer_->setTimerType(Qt::PreciseTimer);
@@ -95,6 +100,8 @@ void MainWindow::buildCentre() {
   fault_banner_->setWordWrap(true);
   fault_banner_->hide();
   layout->addWidget(fault_banner_);
+  recording_banner_ = new RecordingBanner;
+  layout->addWidget(recording_banner_);
   auto* split = new QSplitter(Qt::Horizontal);
   split->setObjectName("centreSplitter");
   if (options_.with_3d_view) {
@@ -158,6 +165,11 @@ void MainWindow::buildMenus() {
   file->addAction(tr("Open recordings folder"), this, [this] {
     QDesktopServices::openUrl(QUrl::fromLocalFile(QString::fromStdString(link_.recordingFolder())));
   });
+  file->addAction(tr("Recording folder…"), this, &MainWindow::chooseRecordingFolder);
+  record_runs_ = file->addAction(tr("Record runs"));
+  record_runs_->setCheckable(true);
+  record_runs_->setChecked(true);
+  record_runs_->setToolTip(tr("Every run is recorded (CSV + JSON side file) unless this is off"));
   file->addSeparator();
   file->addAction(tr("Quit"), QKeySequence::Quit, this, &QWidget::close);
   QMenu* view = menuBar()->addMenu(tr("&View"));
@@ -253,7 +265,71 @@ void MainWindow::connectSerial(const QString& path) {
 void MainWindow::startRun() {
   if (!move_.active()) move_.beginMove(tuning_->parameters().setpoint);
   link_.setParameters(tuning_->parameters());
-  link_.start();
+  std::string why_not;
+  if (link_.start(&why_not)) return;
+  const QString why = QString::fromStdString(why_not);
+  if (link_.connected()) recording_banner_->showCannotRecord(why);
+  statusBar()->showMessage(tr("Not started: %1").arg(why), 10000);
+}
+
+void MainWindow::wireRecording() {
+  connect(recording_banner_, &RecordingBanner::chooseFolderRequested, this,
+          &MainWindow::chooseRecordingFolder);
+  connect(recording_banner_, &RecordingBanner::retryRequested, this,
+          &MainWindow::checkRecordingFolder);
+  connect(recording_banner_, &RecordingBanner::runWithoutRecordingRequested, this,
+          [this] { record_runs_->setChecked(false); });
+  connect(recording_banner_, &RecordingBanner::acknowledged, this,
+          [this] { link_.acknowledgeRecordingFailure(); });
+  connect(record_runs_, &QAction::toggled, this, [this](bool on) {
+    link_.setRecordingEnabled(on);
+    if (on) {
+      checkRecordingFolder();
+    } else if (recording_banner_->showingCannotRecord()) {
+      recording_banner_->hide();
+    }
+    statusBar()->showMessage(
+        on ? tr("Runs are recorded again") : tr("Runs are NOT recorded (File → Record runs)"),
+        10000);
+    showRecordingState();
+  });
+}
+
+void MainWindow::checkRecordingFolder() {
+  if (!link_.recordingEnabled()) return;
+  const std::string problem = link_.recordingFolderProblem();
+  if (!problem.empty())
+    recording_banner_->showCannotRecord(QString::fromStdString(problem));
+  else if (recording_banner_->showingCannotRecord())
+    recording_banner_->hide();
+}
+
+void MainWindow::chooseRecordingFolder() {
+  const QString folder = QFileDialog::getExistingDirectory(
+      this, tr("Recording folder"), QString::fromStdString(link_.recordingFolder()));
+  if (folder.isEmpty()) return;
+  std::string error;
+  if (!link_.setRecordingFolder(folder.toStdString(), &error)) {
+    recording_banner_->showCannotRecord(QString::fromStdString(error));
+    return;
+  }
+  statusBar()->showMessage(tr("Runs are recorded in %1").arg(folder), 10000);
+  record_runs_->setChecked(true);
+  checkRecordingFolder();
+}
+
+void MainWindow::showRecordingState() {
+  const std::string failure = link_.recordingFailure();
+  if (!failure.empty() && !recording_banner_->showingFailure())
+    recording_banner_->showRecordingFailed(QString::fromStdString(failure));
+  const QString rec = QString::fromStdString(link_.currentRecording());
+  if (!link_.recordingEnabled()) {
+    recording_label_->setText(tr("NOT RECORDING (switched off)"));
+    recording_label_->setStyleSheet("color:white; background:#8a4b00; font-weight:bold;");
+    return;
+  }
+  recording_label_->setStyleSheet({});
+  recording_label_->setText(rec.isEmpty() ? tr("not recording") : tr("recording: %1").arg(rec));
 }
 
 void MainWindow::emergencyStop() {
@@ -327,8 +403,7 @@ void MainWindow::onStatusTick() {
           .arg(s.overruns)
           .arg(plot_fps_, 0, 'f', 0)
           .arg(fps3d, 0, 'f', 0));
-  const QString rec = QString::fromStdString(link_.currentRecording());
-  recording_label_->setText(rec.isEmpty() ? tr("not recording") : tr("recording: %1").arg(rec));
+  showRecordingState();
 }
 
 void MainWindow::showFaultOnce(const LoopStatus& s) {
@@ -377,25 +452,61 @@ void MainWindow::showAbout() {
           .arg(CRANELAB_VERSION));
 }
 
+bool MainWindow::deferCloseUntilStopped() {
+  const LoopState s = link_.status().state;
+  const bool driving = link_.connected() && (s == LoopState::kRunning || s == LoopState::kStopping);
+  if (!driving) return false;
+  if (!close_pending_) {
+    close_pending_ = true;
+    link_.stop();  // the ramp to zero; Esc/Space still trigger the emergency stop meanwhile
+    statusBar()->showMessage(tr("Stopping the crane before closing…"));
+    close_clock_.start();
+    auto* poll = new QTimer(this);
+    connect(poll, &QTimer::timeout, this, [this, poll] {
+      const LoopState now = link_.status().state;
+      // Bounded: after 2 s the close goes on and disconnect() switches the drives off.
+      const bool still = now == LoopState::kRunning || now == LoopState::kStopping;
+      if (still && close_clock_.elapsed() < 2000) return;
+      poll->stop();
+      close();
+    });
+    poll->start(20);
+  }
+  return true;
+}
+
 void MainWindow::closeEvent(QCloseEvent* e) {
-  if (options_.restore_settings) saveSettings();
+  if (!close_pending_ && deferCloseUntilStopped()) {
+    e->ignore();
+    return;
+  }
   frame_timer_->stop();
   status_timer_->stop();
-  link_.disconnect();  // stops the loop safely: duty to zero, drives off
+  link_.disconnect();  // the loop is idle (or timed out): drives off, recording completed
+  // Saved only now, with the drives off: a slow disk cannot hold the crane in motion.
+  if (options_.restore_settings && settings_usable_) saveSettings();
   e->accept();
 }
 
 void MainWindow::restoreSettings() {
+  if (const QString problem = settingsFileProblem(settingsFilePath()); !problem.isEmpty()) {
+    // Not read, and never saved over: the operator may want what is in it.
+    settings_usable_ = false;
+    settings_problems_ << tr("%1; defaults used, settings not saved this session").arg(problem);
+    return;
+  }
   QSettings s;
   restoreGeometry(s.value("window/geometry").toByteArray());
   restoreState(s.value("window/state").toByteArray());
   plots_->setWindowSeconds(s.value("plots/window_s", 30.0).toDouble());
   connection_->setSerialSelected(s.value("connection/serial", false).toBool());
   connection_->setSerialPath(s.value("connection/path").toString());
-  simulator_->setOptions(loadSimulatorOptions(s));
+  simulator_->setOptions(loadSimulatorOptions(s, &settings_problems_));
   RuntimeParameters p = tuning_->parameters();
-  loadTuning(s, &p, tuning_);
+  settings_problems_ << loadTuning(s, &p, tuning_);
   tuning_->setParameters(p);
+  if (!settings_problems_.isEmpty())
+    settings_problems_.front().prepend(tr("shipped defaults used for "));
 }
 
 void MainWindow::saveSettings() const {

@@ -11,6 +11,7 @@
 #include "session/runtime_link.h"
 #include "tuning/tuning_panel.h"
 
+class QAction;
 class QLabel;
 class QTimer;
 
@@ -19,6 +20,7 @@ namespace cranelab::ui {
 class CraneView3D;
 class ConnectionPanel;
 class LivePlotPanel;
+class RecordingBanner;
 class MetricsPanel;
 class RunControls;
 class SimulatorPanel;
@@ -45,6 +47,10 @@ class MainWindow : public QMainWindow {
   CraneView3D* view3d() const { return view3d_; }
   MetricsPanel* metricsPanel() const { return metrics_; }
   QLabel* faultBanner() const { return fault_banner_; }
+  RecordingBanner* recordingBanner() const { return recording_banner_; }
+  /// What the last restore of the settings did not use (values outside a knob's range, an
+  /// unreadable file); shown once in the status bar.
+  const QStringList& settingsProblems() const { return settings_problems_; }
   /// The window as the operator sees it: the widgets plus the 3D view's own frame (a
   /// QWidget::grab() leaves the native GL window out).
   QImage screenshot();
@@ -79,6 +85,13 @@ class MainWindow : public QMainWindow {
   void wireSignals();
   void restoreSettings();
   void saveSettings() const;
+  void wireRecording();
+  void checkRecordingFolder();
+  void chooseRecordingFolder();
+  void showRecordingState();
+  /// Closing while the drives are on: stop (ramp) first with the event loop running, so the
+  /// emergency stop keeps working; close for real once the loop is idle.
+  bool deferCloseUntilStopped();
   void connectSimulator();
   void applySimulatorOptions(const SimulatorOptions& options);
   void connectSerial(const QString& path);
@@ -100,6 +113,12 @@ class MainWindow : public QMainWindow {
   QLabel* fault_banner_ = nullptr;
   QLabel* status_label_ = nullptr;
   QLabel* recording_label_ = nullptr;
+  RecordingBanner* recording_banner_ = nullptr;
+  QAction* record_runs_ = nullptr;
+  QStringList settings_problems_;
+  bool settings_usable_ = true;  ///< false: the settings file was refused; never saved over
+  bool close_pending_ = false;
+  QElapsedTimer close_clock_;
   QTimer* frame_timer_ = nullptr;
   QTimer* status_timer_ = nullptr;
   std::vector<TelemetrySample> drained_;

@@ -1,18 +1,31 @@
 #pragma once
 // What the GUI keeps across restarts (QSettings): the tuning (controller, epsilon, each
-// controller's gains, set-points) and the simulator's teaching switches. Values that do
-// not parse fall back to the shipped defaults: a damaged settings file never yields NaN gains.
+// controller's gains, set-points) and the simulator's teaching switches. Every value read
+// back is checked with the knobs' own rules (finite, inside the knob's range); one that
+// fails falls back to the shipped default and is reported, so a damaged settings file
+// never applies a gain the knobs could not show.
 #include <QSettings>
+#include <QStringList>
 
 #include "session/runtime_link.h"
 #include "tuning/tuning_panel.h"
 
 namespace cranelab::ui {
 
+/// A settings file is read only if it is a regular file of at most this size (16 MiB,
+/// as the JSON inputs of the command line); a larger one would stall start and quit.
+constexpr qint64 kMaxSettingsFileBytes = 16 * 1024 * 1024;
+
+/// The file QSettings() uses for CraneLab's settings (native format, user scope).
+QString settingsFilePath();
+/// Empty if `path` may be read and replaced (or does not exist yet), else the reason.
+QString settingsFileProblem(const QString& path);
+
 void saveTuning(QSettings* s, const TuningPanel& panel);
-/// Fills `p` from the settings and gives the panel both controllers' gains.
-void loadTuning(const QSettings& s, RuntimeParameters* p, TuningPanel* panel);
+/// Fills `p` from the settings and gives the panel both controllers' gains. Returns one
+/// line per value that was not used ("tuning/epsilon = 1e+308: outside [0, 5]").
+QStringList loadTuning(const QSettings& s, RuntimeParameters* p, TuningPanel* panel);
 void saveSimulatorOptions(QSettings* s, const SimulatorOptions& o);
-SimulatorOptions loadSimulatorOptions(const QSettings& s);
+SimulatorOptions loadSimulatorOptions(const QSettings& s, QStringList* rejected = nullptr);
 
 }  // namespace cranelab::ui

@@ -68,6 +68,11 @@ double parseNumber(const std::string& flag, const std::string& text, double min,
   return v;
 }
 
+std::string parsePath(const std::string& flag, const std::string& text) {
+  if (text.empty()) throw UsageError{flag + " expects a file path, got an empty string"};
+  return text;
+}
+
 std::string parseChoice(const std::string& flag, const std::string& text,
                         const std::vector<std::string>& choices) {
   std::string list;

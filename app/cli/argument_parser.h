@@ -38,6 +38,8 @@ class ArgumentParser {
 /// Number in [min, max]; throws UsageError "FLAG expects FORM, got 'TEXT'".
 double parseNumber(const std::string& flag, const std::string& text, double min, double max,
                    const std::string& form);
+/// A file path: not empty; throws UsageError "FLAG expects a file path, got an empty string".
+std::string parsePath(const std::string& flag, const std::string& text);
 /// One of `choices`; throws UsageError listing them.
 std::string parseChoice(const std::string& flag, const std::string& text,
                         const std::vector<std::string>& choices);

@@ -13,9 +13,9 @@ int runParams(const std::vector<std::string>& args, std::ostream& out, std::ostr
   bool help = false;
   ArgumentParser ap("params");
   ap.option("--out", "FILE.json", "write the built-in parameter set to FILE",
-            [&](const std::string&, const std::string& v) { out_path = v; });
+            [&](const std::string& f, const std::string& v) { out_path = parsePath(f, v); });
   ap.option("--check", "FILE.json", "load and validate a parameter file",
-            [&](const std::string&, const std::string& v) { check_path = v; });
+            [&](const std::string& f, const std::string& v) { check_path = parsePath(f, v); });
   ap.flag("--help", "show this help", [&] { help = true; });
   try {
     ap.parse(args);

@@ -1,9 +1,7 @@
 #include "cli/run_command.h"
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <thread>
 
@@ -12,7 +10,10 @@
 #include "cli/argument_parser.h"
 #include "config/gains_json.h"
 #include "config/json_file.h"
+#include "output/row_file.h"
+#include "recording/run_recorder.h"
 #include "session/runtime_session.h"
+#include "signals/stop_signals.h"
 
 #ifndef CRANELAB_VERSION
 #define CRANELAB_VERSION "unknown"
@@ -21,12 +22,8 @@
 namespace cranelab::cli {
 namespace {
 constexpr double kDeg = M_PI / 180.0;
-std::atomic<bool> g_interrupted{false};
-
-extern "C" void onSignal(int) {
-  g_interrupted.store(true);
-}
-
+constexpr int kExitFault = 4, kExitRecordingFailed = 5;
+using app::kExitInterrupted;
 struct RunOptions {
   std::string backend = "sim";
   std::string serial_path;
@@ -60,7 +57,7 @@ RunOptions parseRunOptions(const std::vector<std::string>& args) {
               controller_given = true;
             });
   ap.option("--gains", "FILE.json", "gains file (default: the shipped set)",
-            [&](const std::string&, const std::string& v) { o.gains_path = v; });
+            [&](const std::string& f, const std::string& v) { o.gains_path = parsePath(f, v); });
   ap.option("--epsilon", "E", "boundary layer, >= 0 (default 2)",
             [&](const std::string& f, const std::string& v) {
               o.params.controller.epsilon = parseNumber(f, v, 0, 1e6, "a number >= 0");
@@ -89,7 +86,7 @@ RunOptions parseRunOptions(const std::vector<std::string>& args) {
               o.priority = static_cast<int>(parseNumber(f, v, 0, 99, "an integer in [0, 99]"));
             });
   ap.option("--record", "FILE.csv", "record the run (CSV + .json side file)",
-            [&](const std::string&, const std::string& v) { o.record_path = v; });
+            [&](const std::string& f, const std::string& v) { o.record_path = parsePath(f, v); });
   ap.flag("--free-run", "simulator only: as fast as possible instead of real time",
           [&] { o.free_run = true; });
   ap.flag("--help", "show this help", [&] { o.help = true; });
@@ -114,17 +111,19 @@ void printStatistics(std::ostream& out, const LoopStatus& s, const LinkCounters&
                 s.t_s > 0 ? 100.0 * s.thread_cpu_s / s.t_s : 0.0);
   out << line;
   std::snprintf(line, sizeof line,
-                "link: %llu frames received, %llu lost, %llu repeated, %llu corrupted, %llu sent\n",
+                "link: %llu frames received, %llu lost, %llu repeated, %llu corrupted, "
+                "%llu resynchronised, %llu sent\n",
                 static_cast<unsigned long long>(c.frames_received),
                 static_cast<unsigned long long>(c.frames_lost),
                 static_cast<unsigned long long>(c.frames_repeated),
                 static_cast<unsigned long long>(c.frames_corrupted),
+                static_cast<unsigned long long>(c.frames_resynced),
                 static_cast<unsigned long long>(c.frames_sent));
   out << line;
 }
 
-/// Drains telemetry until the duration has passed, a fault latched or a signal came.
-/// Returns the last state seen.
+/// Drains telemetry until the duration has passed, a fault latched, the recording failed or
+/// a signal came. Returns the last state seen.
 LoopState supervise(app::RuntimeSession& session, double duration_s, TelemetrySample* last) {
   std::vector<TelemetrySample> batch;
   double t_start = -1;
@@ -137,11 +136,48 @@ LoopState supervise(app::RuntimeSession& session, double duration_s, TelemetrySa
     }
     const LoopState state = session.status().state;
     if (state == LoopState::kFault || state == LoopState::kEstopped) return state;
-    if (g_interrupted.load()) return state;
+    if (app::pendingStopSignal() != 0) return state;
+    if (!session.recordingFailure().empty()) return state;
     if (duration_s > 0 && t_start >= 0 && last->t_s - t_start >= duration_s) return state;
     if (!session.status().worker_running) return state;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
+}
+/// Prints the end of a run and gives its exit status (docs/runtime.md, "Exit status"):
+/// 4 fault, 5 recording failed, 130 interrupted by a signal, 0 done.
+/// `at_end` is the loop's status when the run ended (its fault), `status` the one after
+/// the stop ramp (the statistics).
+int report(const RunOptions& o, const app::RuntimeSession& session, LoopState end_state,
+           const LoopStatus& at_end, const LoopStatus& status, const LinkCounters& counters,
+           const TelemetrySample& last, std::ostream& out, std::ostream& err) {
+  char pos[160];
+  std::snprintf(pos, sizeof pos, "final: x %.4f m (target %.4f), theta %.3f deg (target %.3f)\n",
+                last.q[kX], o.params.setpoint[0], last.q[kTheta] / kDeg,
+                o.params.setpoint[1] / kDeg);
+  out << pos;
+  printStatistics(out, status, counters);
+  const std::string recording_failure = session.recordingFailure();
+  if (!o.record_path.empty() && recording_failure.empty())
+    out << "recorded: " << o.record_path << " (" << session.recorder().samplesWritten()
+        << " rows)\n";
+  if (end_state == LoopState::kFault || end_state == LoopState::kEstopped) {
+    err << "cranelab run: fault: " << faultMessage(at_end.fault)
+        << (at_end.fault_detail[0] ? std::string(": ") + at_end.fault_detail : std::string())
+        << "\n";
+    return kExitFault;
+  }
+  if (!recording_failure.empty()) {
+    err << "cranelab run: recording failed: " << recording_failure
+        << "; the run was stopped (drives ramped to zero)\n";
+    return kExitRecordingFailed;
+  }
+  if (const int signal = app::pendingStopSignal(); signal != 0) {
+    err << "cranelab run: interrupted by " << app::stopSignalName(signal)
+        << ": drives ramped to zero" << (o.record_path.empty() ? "" : ", recording completed")
+        << "\n";
+    return kExitInterrupted;
+  }
+  return 0;
 }
 }  // namespace
 
@@ -169,6 +205,15 @@ int runRealTime(const std::vector<std::string>& args, std::ostream& out, std::os
   // A free-running FIFO thread would starve the machine: normal scheduling there.
   config.loop.realtime_priority = o.free_run ? 0 : o.priority;
   config.loop.free_run_waits_for_telemetry = o.free_run;  // the recording keeps every step
+  if (!o.record_path.empty()) {
+    // Before anything moves: a recording that cannot be written refuses the run.
+    for (const std::string& p : {o.record_path, recording::RunRecorder::sidePath(o.record_path)}) {
+      if (const std::string problem = output::RowFile::probe(p); !problem.empty()) {
+        err << "cranelab run: --record: " << problem << "\n";
+        return 2;
+      }
+    }
+  }
   app::RuntimeSession session(config);
   if (!o.record_path.empty()) session.recordNextRunTo(o.record_path);
   session.setParameters(o.params);
@@ -178,8 +223,10 @@ int runRealTime(const std::vector<std::string>& args, std::ostream& out, std::os
   if (!ok) {
     err << "cranelab run: cannot connect to "
         << (o.backend == "sim" ? "the simulator" : o.serial_path) << ": " << error << "\n";
-    return 4;
+    return kExitFault;
   }
+  if (const std::string link = session.linkText(); !link.empty())
+    out << o.serial_path << ": " << link << "\n";
   // Let the link settle with the drives off: idle steps send zero commands, which feed
   // the device's watchdog, so its flag is clear when the drives come on. The simulator
   // has no watchdog (and in free-run 300 ms would be minutes of idle loop time).
@@ -190,32 +237,23 @@ int runRealTime(const std::vector<std::string>& args, std::ostream& out, std::os
     session.drainTelemetry(&discard);
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  g_interrupted.store(false);
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
-  session.start();
+  app::catchStopSignals();
+  std::string why_not;
+  if (!session.start(&why_not)) {
+    session.disconnect();
+    app::releaseStopSignals();
+    err << "cranelab run: --record: " << why_not << "\n";
+    return 2;
+  }
   TelemetrySample last;
   const LoopState end_state = supervise(session, o.duration_s, &last);
+  const LoopStatus at_end = session.status();
+  session.disconnect();  // ramp to zero, drives off, recording closed
+  app::releaseStopSignals();
+  // Taken after the stop ramp: the totals include it.
   const LoopStatus status = session.status();
-  session.disconnect();                              // ramp to zero, drives off, recording closed
-  const LinkCounters counters = session.counters();  // totals, including the stop ramp
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-
-  char pos[160];
-  std::snprintf(pos, sizeof pos, "final: x %.4f m (target %.4f), theta %.3f deg (target %.3f)\n",
-                last.q[kX], o.params.setpoint[0], last.q[kTheta] / kDeg,
-                o.params.setpoint[1] / kDeg);
-  out << pos;
-  printStatistics(out, status, counters);
-  if (!o.record_path.empty()) out << "recorded: " << o.record_path << "\n";
-  if (end_state == LoopState::kFault || end_state == LoopState::kEstopped) {
-    err << "cranelab run: fault: " << faultMessage(status.fault)
-        << (status.fault_detail[0] ? std::string(": ") + status.fault_detail : std::string())
-        << "\n";
-    return 4;
-  }
-  return 0;
+  const LinkCounters counters = session.counters();
+  return report(o, session, end_state, at_end, status, counters, last, out, err);
 }
 
 }  // namespace cranelab::cli

@@ -12,12 +12,18 @@
 #include "config/json_file.h"
 #include "config/parameters_json.h"
 #include "control/stability.h"
+#include "output/atomic_file.h"
 #include "output/report_json.h"
+#include "output/row_file.h"
 #include "output/trajectory_csv.h"
 
 namespace cranelab::cli {
 namespace {
 constexpr double kDeg = M_PI / 180.0;
+/// The largest run `simulate` takes: 4 000 000 steps (3600 s at the default 1 ms, 400 s at
+/// 0.1 ms). Every step is kept in memory for the metrics (~0.1 kB each) and is a CSV row
+/// (~0.2 kB): at most ~0.5 GB of memory and ~0.8 GB of CSV.
+constexpr double kMaxSimulationSteps = 4'000'000;
 
 /// Options whose effect depends on others are applied after parsing.
 struct Pending {
@@ -46,9 +52,9 @@ ArgumentParser makeParser(SimulateOptions& o, Pending& p) {
   ap.option("--epsilon", "E", "boundary layer of eq. 26, >= 0; 0 = sgn (default 2)",
             number(0, 1e6, "a number >= 0", 1.0, &c.controller.epsilon));
   ap.option("--gains", "FILE.json", "gains file (default: the shipped set of the controller)",
-            [&](const std::string&, const std::string& v) { p.gains_path = v; });
+            [&](const std::string& f, const std::string& v) { p.gains_path = parsePath(f, v); });
   ap.option("--params", "FILE.json", "crane parameter set (default: built-in Table 1/2 values)",
-            [&](const std::string&, const std::string& v) { p.params_path = v; });
+            [&](const std::string& f, const std::string& v) { p.params_path = parsePath(f, v); });
   ap.option("--plant", "paper|lagrange", "plant model (default paper)",
             choice({"paper", "lagrange"},
                    [&](const std::string& v) { parseModelKind(v, &c.plant.model); }));
@@ -73,9 +79,9 @@ ArgumentParser makeParser(SimulateOptions& o, Pending& p) {
   ap.option("--dt", "S", "integration step in s, (0, 0.01] (default 0.001)",
             number(1e-9, 0.01, "seconds in (0, 0.01]", 1.0, &c.dt_s));
   ap.option("--out", "FILE.csv", "write the trajectory CSV",
-            [&](const std::string&, const std::string& v) { o.out_csv = v; });
+            [&](const std::string& f, const std::string& v) { o.out_csv = parsePath(f, v); });
   ap.option("--metrics", "FILE.json", "write metrics and the stability verdict as JSON",
-            [&](const std::string&, const std::string& v) { o.metrics_json = v; });
+            [&](const std::string& f, const std::string& v) { o.metrics_json = parsePath(f, v); });
   ap.flag("--reaching-free", "ISMC: start the integral so that s(0) = 0 (beyond the paper)",
           [&] { c.controller.reaching_free = true; });
   ap.flag("--help", "show this help", [&] { o.help = true; });
@@ -84,6 +90,14 @@ ArgumentParser makeParser(SimulateOptions& o, Pending& p) {
 
 void rejectInconsistent(const SimulationConfig& c) {
   if (c.dt_s > c.duration_s) throw UsageError{"--dt must not exceed --duration"};
+  if (const double steps = std::ceil(c.duration_s / c.dt_s); steps > kMaxSimulationSteps) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "--duration %g s at --dt %g s is %.3g steps; at most %.0f steps "
+                  "(e.g. 3600 s at 1 ms): shorten --duration or make --dt larger",
+                  c.duration_s, c.dt_s, steps, kMaxSimulationSteps);
+    throw UsageError{text};
+  }
   if (c.controller.reaching_free && c.controller.type != ControllerType::kIsmc)
     throw UsageError{"--reaching-free applies to --controller ismc only"};
   if (c.controller.reaching_free && (c.controller.gains.lambda2.array() <= 0.0).any())
@@ -95,9 +109,17 @@ SimulateOptions parseSimulateOptions(const std::vector<std::string>& args) {
   SimulateOptions o;
   Pending p;
   makeParser(o, p).parse(args);
-  if (!p.params_path.empty()) o.sim.params = config::loadParameters(p.params_path);
-  o.sim.controller.gains =
-      p.gains_path.empty() ? defaultGains(o.sim.controller.type) : config::loadGains(p.gains_path);
+  try {
+    if (!p.params_path.empty()) o.sim.params = config::loadParameters(p.params_path);
+  } catch (const config::ConfigError& e) {
+    throw UsageError{"--params: " + e.message};
+  }
+  try {
+    o.sim.controller.gains = p.gains_path.empty() ? defaultGains(o.sim.controller.type)
+                                                  : config::loadGains(p.gains_path);
+  } catch (const config::ConfigError& e) {
+    throw UsageError{"--gains: " + e.message};
+  }
   rejectInconsistent(o.sim);
   return o;
 }
@@ -108,6 +130,23 @@ std::string simulateUsage() {
   return makeParser(o, p).usage();
 }
 
+namespace {
+/// Writes the metrics file; empty on success, else the message.
+std::string writeMetrics(const SimulateOptions& opt, const SimulationOutcome& outcome,
+                         const MoveMetrics& metrics, const StabilityReport& stability) {
+  try {
+    config::writeJsonObject(opt.metrics_json,
+                            QJsonObject{{"scenario", output::scenarioToJson(opt.sim)},
+                                        {"outcome", output::outcomeToJson(outcome)},
+                                        {"metrics", output::metricsToJson(metrics)},
+                                        {"stability", output::stabilityToJson(stability)}});
+  } catch (const config::ConfigError& e) {
+    return e.message;
+  }
+  return {};
+}
+}  // namespace
+
 int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   SimulateOptions opt;
   try {
@@ -115,49 +154,53 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
   } catch (const UsageError& e) {
     err << "cranelab simulate: " << e.message << "\n";
     return 2;
-  } catch (const config::ConfigError& e) {
-    err << "cranelab simulate: --gains/--params: " << e.message << "\n";
-    return 2;
   }
   if (opt.help) {
     out << simulateUsage();
     return 0;
   }
+  // Both targets are checked before the first step: a run is not computed for nothing.
+  if (!opt.metrics_json.empty())
+    if (const std::string problem = output::RowFile::probe(opt.metrics_json); !problem.empty()) {
+      err << "cranelab simulate: --metrics: " << problem << "\n";
+      return 2;
+    }
   std::unique_ptr<output::TrajectoryCsv> csv;
   try {
-    if (!opt.out_csv.empty()) csv = std::make_unique<output::TrajectoryCsv>(opt.out_csv);
-  } catch (const std::runtime_error& e) {
-    err << "cranelab simulate: --out: " << e.what() << "\n";
+    // Written as FILE.csv.partial and renamed at the end: nothing half-written is ever
+    // found under the final name.
+    if (!opt.out_csv.empty())
+      csv = std::make_unique<output::TrajectoryCsv>(opt.out_csv,
+                                                    output::TrajectoryCsv::Columns::kSimulation,
+                                                    output::RowFile::Mode::kViaTemporary);
+  } catch (const output::WriteError& e) {
+    err << "cranelab simulate: --out: " << e.message << "\n";
     return 2;
   }
-  std::vector<Sample> samples;
-  samples.reserve(static_cast<size_t>(opt.sim.duration_s / opt.sim.dt_s) + 2);
+  std::vector<Sample> samples;  // grows as the run goes (the step budget bounds it)
   ClosedLoopSimulation sim(opt.sim);
   const SimulationOutcome outcome = sim.run([&](const Sample& s) {
     samples.push_back(s);
     if (csv) csv->write(s);
   });
-  if (csv && !csv->close())
-    err << "cranelab simulate: --out: writing '" << opt.out_csv << "' failed\n";
-
+  bool write_failed = false;
+  if (csv && !csv->close()) {
+    err << "cranelab simulate: --out: " << csv->error() << " (no file written)\n";
+    write_failed = true;
+  }
   const MoveMetrics metrics =
       computeMetrics(samples, actuated(opt.sim.initial.q), opt.sim.setpoint);
   const StabilityReport stability =
       analyseStability(sim.controller().nominalModel(), opt.sim.controller.gains,
                        opt.sim.controller.type, opt.sim.setpoint[0]);
   printSummary(out, opt.sim, outcome, metrics, stability);
-  if (!opt.metrics_json.empty()) {
-    try {
-      config::writeJsonObject(opt.metrics_json,
-                              QJsonObject{{"scenario", output::scenarioToJson(opt.sim)},
-                                          {"outcome", output::outcomeToJson(outcome)},
-                                          {"metrics", output::metricsToJson(metrics)},
-                                          {"stability", output::stabilityToJson(stability)}});
-    } catch (const config::ConfigError& e) {
-      err << "cranelab simulate: --metrics: " << e.message << "\n";
-      return 2;
+  if (!opt.metrics_json.empty())
+    if (const std::string problem = writeMetrics(opt, outcome, metrics, stability);
+        !problem.empty()) {
+      err << "cranelab simulate: --metrics: " << problem << "\n";
+      write_failed = true;
     }
-  }
+  if (write_failed) return 2;
   if (!outcome.completed()) {
     err << "cranelab simulate: stopped early: " << outcome.message << "\n";
     return 3;

@@ -1,6 +1,7 @@
 #pragma once
 // `cranelab simulate`: the headless closed-loop simulation of the paper's study.
-// Exit status: 0 completed, 2 bad input, 3 the run stopped early (CSV kept up to the stop).
+// Exit status: 0 completed, 2 bad input or a failed write (--out, --metrics), 3 the run
+// stopped early (CSV kept up to the stop).
 #include <ostream>
 #include <string>
 #include <vector>
@@ -16,7 +17,7 @@ struct SimulateOptions {
   bool help = false;
 };
 
-/// Parses the arguments after "simulate"; throws UsageError or config::ConfigError.
+/// Parses the arguments after "simulate" and loads --gains/--params; throws UsageError.
 SimulateOptions parseSimulateOptions(const std::vector<std::string>& args);
 std::string simulateUsage();
 int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);

@@ -46,7 +46,7 @@ void printSummary(std::ostream& out, const SimulationConfig& c, const Simulation
       << "\n";
   out << "  stability: eq. 35 " << (r.conditions_pass ? "satisfied" : "VIOLATED")
       << "; linearised surface dynamics " << (r.hurwitz ? "stable" : "UNSTABLE") << " (max Re "
-      << fmt("%.4f", r.max_real_part) << ")\n";
+      << fmt("%g", r.max_real_part) << ")\n";
 }
 
 }  // namespace cranelab::cli

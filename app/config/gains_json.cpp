@@ -14,8 +14,10 @@ Vec2 pairAt(const QJsonObject& o, const char* key, const std::string& where) {
   const QJsonValue v = o.value(key);
   const std::string form = "an array of two numbers >= 0, [x, theta]";
   if (v.isUndefined()) throw ConfigError{where + ": missing field '" + key + "' (" + form + ")"};
+  if (!v.isArray())
+    throw ConfigError{where + ": field '" + key + "' must be " + form + ", not " + jsonTypeName(v)};
   const QJsonArray a = v.toArray();
-  if (!v.isArray() || a.size() != 2 || !a[0].isDouble() || !a[1].isDouble())
+  if (a.size() != 2 || !a[0].isDouble() || !a[1].isDouble())
     throw ConfigError{where + ": field '" + key + "' must be " + form};
   const Vec2 out(a[0].toDouble(), a[1].toDouble());
   if (!out.allFinite() || (out.array() < 0.0).any())

@@ -45,9 +45,13 @@ QStringList knownKeys() {
 
 MotorParameters motorFromJson(const QJsonObject& parent, const char* key,
                               const std::string& where) {
-  if (!parent.value(key).isObject())
+  const QJsonValue value = parent.value(key);
+  if (value.isUndefined())
     throw ConfigError{where + ": missing field '" + key +
                       "' (an object with the motor's constants)"};
+  if (!value.isObject())
+    throw ConfigError{where + ": field '" + key + "' must be an object with the motor's " +
+                      "constants, not " + jsonTypeName(value)};
   const QJsonObject o = parent.value(key).toObject();
   const std::string inner = where + ": " + key;
   QStringList known{"comment"};

@@ -3,8 +3,12 @@
 #include <cstdio>
 #include <iostream>
 
+#include <unistd.h>
+
 #include <QApplication>
+#include <QBuffer>
 #include <QScreen>
+#include <QSocketNotifier>
 #include <QTimer>
 
 #include "cli/argument_parser.h"
@@ -12,7 +16,9 @@
 #include "config/json_file.h"
 #include "gui/drawing_ab_benchmark.h"
 #include "main_window.h"
+#include "output/atomic_file.h"
 #include "session/runtime_session.h"
+#include "signals/stop_signals.h"
 #include "tuning/tuning_panel.h"
 #include "view3d/crane_view_3d.h"
 
@@ -57,11 +63,31 @@ ui::PresetIo presetIo() {
   return io;
 }
 
+/// Saves the screenshot; false, with a message naming the file, if it cannot be written.
+bool saveScreenshot(const QImage& shot, const std::string& path) {
+  QByteArray png;
+  QBuffer buffer(&png);
+  buffer.open(QIODevice::WriteOnly);
+  if (shot.isNull() || !shot.save(&buffer, "PNG")) {
+    std::cerr << "cranelab gui: --screenshot: the window could not be captured\n";
+    return false;
+  }
+  try {
+    output::writeFileAtomically(path, std::string_view(png.constData(), png.size()));
+  } catch (const output::WriteError& e) {
+    std::cerr << "cranelab gui: --screenshot: " << e.message << "\n";
+    return false;
+  }
+  return true;
+}
+
 GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   GuiOptions o;
   cli::ArgumentParser ap("gui");
-  ap.option("--screenshot", "FILE.png", "save a screenshot of the window before quitting",
-            [&](const std::string&, const std::string& v) { o.screenshot = v; });
+  ap.option(
+      "--screenshot", "FILE.png",
+      "save a screenshot of the window when --quit-after quits (exit 2 if it fails)",
+      [&](const std::string& f, const std::string& v) { o.screenshot = cli::parsePath(f, v); });
   ap.option("--quit-after", "S", "quit after S seconds (0 = never)",
             [&](const std::string& f, const std::string& v) {
               o.quit_after_s = cli::parseNumber(f, v, 0, 86400, "seconds in [0, 86400]");
@@ -97,6 +123,8 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   ap.flag("--no-settings", "neither restore nor save the window's settings",
           [&] { o.no_settings = true; });
   ap.parse(args);
+  if (!o.screenshot.empty() && o.quit_after_s <= 0)
+    throw cli::UsageError{"--screenshot needs --quit-after S (the screenshot is taken at quit)"};
   return o;
 }
 }  // namespace
@@ -142,12 +170,11 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
       session.clearLoopStatistics();
       if (o.ab_blocks_s > 0) ab.start();
     });
+  int exit_status = 0;
   if (o.quit_after_s > 0) {
     QTimer::singleShot(static_cast<int>(o.quit_after_s * 1000), &window, [&] {
-      if (!o.screenshot.empty()) {
-        const QImage shot = window.screenshot();
-        if (!shot.save(QString::fromStdString(o.screenshot)))
-          std::cerr << "cannot write " << o.screenshot << "\n";
+      if (!o.screenshot.empty() && !saveScreenshot(window.screenshot(), o.screenshot)) {
+        exit_status = 2;
       }
       const ui::MainWindow::Averages a = window.averages();
       const LoopStatus st = session.status();
@@ -161,7 +188,22 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
       window.close();
     });
   }
-  return app.exec();
+  // A stop signal closes the window the normal way: drives ramped to zero, recording
+  // completed, settings saved; the exit status says "interrupted".
+  app::catchStopSignals();
+  QSocketNotifier stop_signal(app::stopSignalFd(), QSocketNotifier::Read);
+  QObject::connect(&stop_signal, &QSocketNotifier::activated, &window, [&] {
+    char drain[16];
+    while (::read(app::stopSignalFd(), drain, sizeof drain) > 0) {
+    }
+    std::cerr << "cranelab gui: " << app::stopSignalName(app::pendingStopSignal())
+              << ": closing (drives ramped to zero, recording completed)\n";
+    window.close();
+  });
+  const int status = app.exec();
+  app::releaseStopSignals();
+  if (app::pendingStopSignal() != 0) return app::kExitInterrupted;
+  return status != 0 ? status : exit_status;
 }
 
 }  // namespace cranelab::gui

@@ -1,9 +1,8 @@
 #include "output/trajectory_csv.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <iterator>
-#include <stdexcept>
-
-#include <unistd.h>
 
 #include "runtime/fault.h"
 
@@ -37,47 +36,66 @@ std::string TrajectoryCsv::header(Columns columns) {
   return h;
 }
 
-TrajectoryCsv::TrajectoryCsv(const std::string& path, Columns columns)
-    : file_(std::fopen(path.c_str(), "w")) {
-  if (!file_) throw std::runtime_error("cannot write '" + path + "'");
-  failed_ = std::fprintf(file_, "%s\n", header(columns).c_str()) < 0;
+namespace {
+/// Rows are handed to the file in batches of about this many bytes (a few hundred rows).
+constexpr std::size_t kBatchBytes = 64 * 1024;
+}  // namespace
+
+TrajectoryCsv::TrajectoryCsv(const std::string& path, Columns columns, RowFile::Mode mode)
+    : file_(path, mode) {
+  buffer_.reserve(kBatchBytes + 512);
+  buffer_ = header(columns);
+  endRow();
+  flush(false);  // the header is on disk at once: even an empty recording says what it is
 }
 
 TrajectoryCsv::~TrajectoryCsv() {
-  close();
+  if (!closed_) file_.abandon();
 }
 
-void TrajectoryCsv::writeCommon(double t, const CraneState& x, const Vec2& f, const Vec2& u,
-                                const Vec2& s) {
-  const int n = std::fprintf(
-      file_, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", t,
-      x.q[0], x.q[1], x.q[2], x.q[3], x.qd[0], x.qd[1], x.qd[2], x.qd[3], f[0], f[1], u[0], u[1],
+void TrajectoryCsv::appendCommon(double t, const CraneState& x, const Vec2& f, const Vec2& u,
+                                 const Vec2& s) {
+  char row[400];
+  const int n = std::snprintf(
+      row, sizeof row, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g",
+      t, x.q[0], x.q[1], x.q[2], x.q[3], x.qd[0], x.qd[1], x.qd[2], x.qd[3], f[0], f[1], u[0], u[1],
       s[0], s[1]);
-  failed_ |= n < 0;
+  buffer_.append(row, static_cast<std::size_t>(std::clamp(n, 0, int(sizeof row) - 1)));
+}
+
+void TrajectoryCsv::endRow() {
+  buffer_ += '\n';
+  ++buffered_rows_;
+  if (buffer_.size() >= kBatchBytes) flush(false);
 }
 
 void TrajectoryCsv::write(const Sample& s) {
-  writeCommon(s.t, s.x, s.force, s.duty, s.surface);
-  failed_ |= std::fputc('\n', file_) == EOF;
+  appendCommon(s.t, s.x, s.force, s.duty, s.surface);
+  endRow();
 }
 
 void TrajectoryCsv::write(const TelemetrySample& s) {
-  writeCommon(s.t_s, CraneState{s.q, s.qd}, s.force, s.duty, s.surface);
+  appendCommon(s.t_s, CraneState{s.q, s.qd}, s.force, s.duty, s.surface);
   // The fault column holds a stable code name, so a recording reads without the source.
-  failed_ |= std::fprintf(file_, ",%.1f,%s\n", s.loop_period_us, faultColumn(s.fault)) < 0;
+  char tail[64];
+  const int n =
+      std::snprintf(tail, sizeof tail, ",%.1f,%s", s.loop_period_us, faultColumn(s.fault));
+  buffer_.append(tail, static_cast<std::size_t>(std::clamp(n, 0, int(sizeof tail) - 1)));
+  endRow();
 }
 
-void TrajectoryCsv::flush(bool sync) {
-  if (!file_) return;
-  failed_ |= std::fflush(file_) != 0;
-  if (sync) ::fdatasync(fileno(file_));
+bool TrajectoryCsv::flush(bool sync) {
+  const bool ok = buffer_.empty() || file_.append(buffer_, buffered_rows_);
+  buffer_.clear();  // a failed batch is dropped whole: the file keeps only whole rows
+  buffered_rows_ = 0;
+  return (sync ? file_.sync() : true) && ok;
 }
 
 bool TrajectoryCsv::close() {
-  if (!file_) return !failed_;
-  failed_ |= std::fclose(file_) != 0;
-  file_ = nullptr;
-  return !failed_;
+  if (closed_) return !failed();
+  flush(false);
+  closed_ = true;
+  return file_.commit();
 }
 
 }  // namespace cranelab::output

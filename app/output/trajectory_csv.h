@@ -3,10 +3,12 @@
 //   t,x,theta,alpha,beta,x_dot,theta_dot,alpha_dot,beta_dot,F_x,F_theta,U_x,U_theta,s_1,s_2
 // `cranelab simulate` writes these columns; recordings of the real-time loop (GUI and
 // `cranelab run`) add loop_period_us,fault. Row k holds the state at t_k and what is
-// applied over [t_k, t_k+1). Rows are streamed, so a run that stops early keeps them.
-#include <cstdio>
+// applied over [t_k, t_k+1). Rows are formatted into a buffer and handed to a RowFile in
+// whole lines, so the file holds whole rows only, even when the disk fills up.
+#include <memory>
 #include <string>
 
+#include "output/row_file.h"
 #include "runtime/telemetry_ring.h"
 #include "sim/closed_loop_simulation.h"
 
@@ -15,27 +17,35 @@ namespace cranelab::output {
 class TrajectoryCsv {
  public:
   enum class Columns { kSimulation, kRealTime };
-  /// Opens (truncates) the file and writes the header; throws std::runtime_error naming the path.
-  TrajectoryCsv(const std::string& path, Columns columns = Columns::kSimulation);
-  ~TrajectoryCsv();
+  /// Creates the file and writes the header; throws WriteError naming the path and reason.
+  TrajectoryCsv(const std::string& path, Columns columns = Columns::kSimulation,
+                RowFile::Mode mode = RowFile::Mode::kInPlace);
+  ~TrajectoryCsv();  ///< abandons an uncommitted kViaTemporary file
   TrajectoryCsv(const TrajectoryCsv&) = delete;
   TrajectoryCsv& operator=(const TrajectoryCsv&) = delete;
 
   void write(const Sample& s);
   void write(const TelemetrySample& s);  ///< the real-time columns
-  /// Hands the buffered rows to the OS (and, with sync, to the disk).
-  void flush(bool sync);
-  /// Flushes and closes; returns false if any write failed (disk full, ...).
+  /// Hands the buffered rows to the OS (and, with sync, to the disk). False once failed.
+  bool flush(bool sync);
+  /// Flushes, syncs and closes (renaming a kViaTemporary file); false if anything failed.
   bool close();
-  bool failed() const { return failed_; }
+  bool failed() const { return file_.failed(); }
+  /// "cannot write 'PATH': REASON" once failed.
+  const std::string& error() const { return file_.error(); }
+  /// Data rows on disk, whole (the header not counted).
+  std::uint64_t rowsWritten() const { return file_.rows() > 0 ? file_.rows() - 1 : 0; }
 
   static std::string header(Columns columns);
 
  private:
-  void writeCommon(double t, const CraneState& x, const Vec2& force, const Vec2& duty,
-                   const Vec2& s);
-  std::FILE* file_ = nullptr;
-  bool failed_ = false;
+  void appendCommon(double t, const CraneState& x, const Vec2& force, const Vec2& duty,
+                    const Vec2& s);
+  void endRow();
+  RowFile file_;
+  std::string buffer_;
+  std::uint64_t buffered_rows_ = 0;
+  bool closed_ = false;
 };
 
 }  // namespace cranelab::output

@@ -1,23 +1,29 @@
 #include "recording/run_recorder.h"
 
+#include <cerrno>
+#include <memory>
 #include <stdexcept>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <QDateTime>
 #include <QDir>
 #include <QJsonArray>
+#include <QJsonDocument>
 #include <QRegularExpression>
 #include <QStandardPaths>
 
-#include "config/json_file.h"
+#include "output/atomic_file.h"
+#include "output/row_file.h"
 #include "output/trajectory_csv.h"
 
 namespace cranelab::recording {
-namespace {
-std::string sidePath(const std::string& csv) {
-  const auto dot = csv.rfind(".csv");
-  return (dot == std::string::npos ? csv : csv.substr(0, dot)) + ".json";
+
+std::string RunRecorder::sidePath(const std::string& csv) {
+  const bool has_csv_suffix = csv.size() > 4 && csv.compare(csv.size() - 4, 4, ".csv") == 0;
+  return (has_csv_suffix ? csv.substr(0, csv.size() - 4) : csv) + ".json";
 }
-}  // namespace
 
 RunRecorder::~RunRecorder() {
   finish();
@@ -25,54 +31,71 @@ RunRecorder::~RunRecorder() {
 
 void RunRecorder::begin(const std::string& csv_path, const QJsonObject& metadata) {
   finish();
-  auto csv =
-      std::make_unique<output::TrajectoryCsv>(csv_path, output::TrajectoryCsv::Columns::kRealTime);
+  // Check both names before anything is changed on disk: a refused recording leaves an
+  // earlier recording of the same name whole.
+  for (const std::string& p : {csv_path, sidePath(csv_path)})
+    if (const std::string problem = output::RowFile::probe(p); !problem.empty())
+      throw std::runtime_error(problem);
   csv_path_ = csv_path;
   metadata_ = metadata;
   metadata_["csv"] = QString::fromStdString(csv_path);
   metadata_["started"] = QDateTime::currentDateTime().toString(Qt::ISODateWithMs);
   event_list_.clear();
   stop_ = false;
-  failed_ = false;
+  failure_.clear();
   written_ = 0;
-  writeSideFile({});
-  writer_ = std::thread([this, file = csv.release()]() mutable {
-    std::unique_ptr<output::TrajectoryCsv> owned(file);
-    std::vector<TelemetrySample> batch;
-    for (;;) {
-      bool stopping;
-      {
-        std::unique_lock<std::mutex> lock(mutex_);
-        wake_.wait_for(lock, std::chrono::milliseconds(kFlushIntervalMs), [this] { return stop_; });
-        batch.swap(pending_);
-        stopping = stop_;
+  if (const std::string problem = writeSideFile({{"recording", "in progress"}}); !problem.empty())
+    throw std::runtime_error(problem);
+  std::unique_ptr<output::TrajectoryCsv> csv;
+  try {
+    csv = std::make_unique<output::TrajectoryCsv>(csv_path,
+                                                  output::TrajectoryCsv::Columns::kRealTime);
+  } catch (const output::WriteError& e) {
+    ::unlink(sidePath(csv_path).c_str());  // written just now, for this recording only
+    throw std::runtime_error(e.message);
+  }
+  writer_ = std::thread([this, file = csv.release()] { writerLoop(file); });
+}
+
+void RunRecorder::writerLoop(output::TrajectoryCsv* file) {
+  std::unique_ptr<output::TrajectoryCsv> csv(file);
+  std::vector<TelemetrySample> batch;
+  for (bool stopping = false; !stopping;) {
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait_for(lock, std::chrono::milliseconds(kFlushIntervalMs), [this] { return stop_; });
+      batch.swap(pending_);
+      stopping = stop_;
+      if (!failure_.empty()) {  // stopped on a write error: what comes is dropped
+        batch.clear();
+        continue;
       }
-      for (const TelemetrySample& s : batch) owned->write(s);
-      owned->flush(true);
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        written_ += batch.size();
-        failed_ |= owned->failed();
-      }
-      batch.clear();
-      if (stopping) break;
     }
-    const bool ok = owned->close();
+    for (const TelemetrySample& s : batch) csv->write(s);
+    const bool ok = csv->flush(true);
+    batch.clear();
     std::lock_guard<std::mutex> lock(mutex_);
-    failed_ |= !ok;
-  });
+    written_ = csv->rowsWritten();
+    if (!ok && failure_.empty())
+      failure_ = csv->error() + "; recording stopped after " + std::to_string(written_) + " rows";
+  }
+  const bool closed = csv->close();
+  std::lock_guard<std::mutex> lock(mutex_);
+  written_ = csv->rowsWritten();
+  if (!closed && failure_.empty())
+    failure_ = csv->error() + "; recording stopped after " + std::to_string(written_) + " rows";
 }
 
 void RunRecorder::append(const std::vector<TelemetrySample>& samples) {
   if (!active() || samples.empty()) return;
   std::lock_guard<std::mutex> lock(mutex_);
-  pending_.insert(pending_.end(), samples.begin(), samples.end());
+  if (failure_.empty()) pending_.insert(pending_.end(), samples.begin(), samples.end());
 }
 
 void RunRecorder::append(const TelemetrySample& sample) {
   if (!active()) return;
   std::lock_guard<std::mutex> lock(mutex_);
-  pending_.push_back(sample);
+  if (failure_.empty()) pending_.push_back(sample);
 }
 
 void RunRecorder::note(double t_s, const QString& what, const QJsonValue& detail) {
@@ -83,8 +106,8 @@ void RunRecorder::note(double t_s, const QString& what, const QJsonValue& detail
   event_list_.push_back(e);
 }
 
-void RunRecorder::finish(const QJsonObject& summary) {
-  if (!active()) return;
+bool RunRecorder::finish(const QJsonObject& summary) {
+  if (!active()) return failure().empty();
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;
@@ -93,12 +116,15 @@ void RunRecorder::finish(const QJsonObject& summary) {
   writer_.join();
   QJsonObject extra = summary;
   extra["finished"] = QDateTime::currentDateTime().toString(Qt::ISODateWithMs);
-  extra["samples"] = static_cast<double>(written_);
-  extra["write_failed"] = failed_;
-  writeSideFile(extra);
+  extra["samples"] = static_cast<double>(written_);  // the CSV's data rows, whole
+  extra["write_failed"] = !failure_.empty();
+  if (!failure_.empty()) extra["write_error"] = QString::fromStdString(failure_);
+  if (const std::string problem = writeSideFile(extra); !problem.empty())
+    setFailure(problem + " (the side file of the start is kept)");
+  return failure().empty();
 }
 
-void RunRecorder::writeSideFile(const QJsonObject& extra) const {
+std::string RunRecorder::writeSideFile(const QJsonObject& extra) const {
   QJsonObject o = metadata_;
   for (auto it = extra.begin(); it != extra.end(); ++it) o[it.key()] = it.value();
   QJsonArray events;
@@ -107,11 +133,19 @@ void RunRecorder::writeSideFile(const QJsonObject& extra) const {
     for (const QJsonObject& e : event_list_) events.append(e);
   }
   o["events"] = events;
+  const QByteArray bytes = QJsonDocument(o).toJson(QJsonDocument::Indented);
   try {
-    config::writeJsonObject(sidePath(csv_path_), o);
-  } catch (const config::ConfigError&) {
-    // The CSV is what matters; a side file that cannot be written shows as write_failed.
+    output::writeFileAtomically(sidePath(csv_path_),
+                                std::string_view(bytes.constData(), bytes.size()));
+  } catch (const output::WriteError& e) {
+    return e.message;
   }
+  return {};
+}
+
+void RunRecorder::setFailure(const std::string& what) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (failure_.empty()) failure_ = what;
 }
 
 std::uint64_t RunRecorder::samplesWritten() const {
@@ -121,7 +155,12 @@ std::uint64_t RunRecorder::samplesWritten() const {
 
 bool RunRecorder::failed() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return failed_;
+  return !failure_.empty();
+}
+
+std::string RunRecorder::failure() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return failure_;
 }
 
 std::string defaultRecordingFolder() {
@@ -134,7 +173,11 @@ std::string defaultRecordingFolder() {
 
 std::string newRecordingPath(const std::string& folder, const std::string& backend) {
   QDir dir(QString::fromStdString(folder));
-  dir.mkpath(".");
+  if (folder.empty() || !dir.mkpath(".")) {
+    // QDir says not why: ask the OS for the reason of the first part that fails.
+    const int e = ::mkdir(folder.c_str(), 0777) == 0 ? 0 : errno;
+    throw std::runtime_error(output::writeFailure(folder, e == 0 ? EACCES : e));
+  }
   QString tag = QString::fromStdString(backend);
   tag.replace(QRegularExpression("[^A-Za-z0-9_.-]+"), "_");
   const QString stamp = QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss");

@@ -7,6 +7,7 @@
 
 #include "config/parameters_json.h"
 #include "output/report_json.h"
+#include "output/row_file.h"
 #include "serial/serial_backend.h"
 #include "sim/simulator_backend.h"
 
@@ -80,6 +81,11 @@ bool RuntimeSession::connectSerial(const std::string& path, std::string* error) 
   return launch(std::make_unique<SerialBackend>(c), error);
 }
 
+std::string RuntimeSession::linkText() const {
+  const auto* serial = dynamic_cast<const SerialBackend*>(backend_.get());
+  return serial ? serial->linkReason() : std::string();
+}
+
 void RuntimeSession::disconnect() {
   if (!loop_) return;
   const LoopState state = loop_->status().state;
@@ -96,6 +102,7 @@ void RuntimeSession::disconnect() {
   }
   last_counters_ = backend_->counters();  // after the ramp; cleanup() may clear them
   loop_->shutdown();                      // drives off at once if the ramp did not finish
+  last_status_ = loop_->status();
   std::vector<TelemetrySample> rest;
   drainTelemetry(&rest);
   finishRecording("disconnected");
@@ -105,10 +112,20 @@ void RuntimeSession::disconnect() {
   simulator_ = nullptr;
 }
 
-void RuntimeSession::start() {
-  if (!loop_) return;
-  if (config_.auto_record && !recorder_.active()) beginRecording();
+bool RuntimeSession::start(std::string* why_not) {
+  if (!loop_) {
+    if (why_not) *why_not = "not connected";
+    return false;
+  }
+  if (config_.auto_record && recording_enabled_ && !recorder_.active()) {
+    std::string error;
+    if (!beginRecording(&error)) {
+      if (why_not) *why_not = error;
+      return false;
+    }
+  }
   loop_->start();
+  return true;
 }
 
 void RuntimeSession::stop() {
@@ -135,7 +152,7 @@ RuntimeParameters RuntimeSession::parameters() const {
 }
 
 LoopStatus RuntimeSession::status() const {
-  return loop_ ? loop_->status() : LoopStatus{};
+  return loop_ ? loop_->status() : last_status_;
 }
 
 LinkCounters RuntimeSession::counters() const {
@@ -150,8 +167,17 @@ std::size_t RuntimeSession::drainTelemetry(std::vector<TelemetrySample>* out) {
   const std::vector<TelemetrySample> fresh(out->begin() + static_cast<std::ptrdiff_t>(first),
                                            out->end());
   recorder_.append(fresh);
+  watchRecorder();
   trackRunEnd(fresh);
   return fresh.size();
+}
+
+void RuntimeSession::watchRecorder() {
+  if (!recorder_.active() || !recorder_.failed()) return;
+  // The writer stopped at its last whole row: close the file and complete the side file
+  // now; the next run starts a new recording.
+  finishRecording("write failed");
+  recording_failure_ = recorder_.failure();
 }
 
 void RuntimeSession::trackRunEnd(const std::vector<TelemetrySample>& fresh) {
@@ -166,11 +192,16 @@ void RuntimeSession::trackRunEnd(const std::vector<TelemetrySample>& fresh) {
   if (idle_samples_since_run_ >= kRecordingTailSamples) finishRecording("run ended");
 }
 
-void RuntimeSession::beginRecording() {
-  const std::string path = next_recording_.empty()
-                               ? recording::newRecordingPath(folder_, backendName())
-                               : next_recording_;
-  next_recording_.clear();
+bool RuntimeSession::beginRecording(std::string* error) {
+  std::string path = next_recording_;
+  if (path.empty()) {
+    try {
+      path = recording::newRecordingPath(folder_, backendName());
+    } catch (const std::exception& e) {
+      *error = e.what();
+      return false;
+    }
+  }
   QJsonObject meta{
       {"software", "CraneLab"},
       {"version", QString::fromStdString(config_.version)},
@@ -182,21 +213,44 @@ void RuntimeSession::beginRecording() {
   if (simulator_) meta["simulator"] = simulatorOptionsJson(simulator_options_);
   try {
     recorder_.begin(path, meta);
-    last_recording_ = path;
-    idle_samples_since_run_ = 0;
-  } catch (const std::exception&) {
-    last_recording_.clear();  // the run goes on; currentRecording() shows that nothing is recorded
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return false;
+  }
+  next_recording_.clear();
+  last_recording_ = path;
+  idle_samples_since_run_ = 0;
+  recording_failure_.clear();
+  return true;
+}
+
+bool RuntimeSession::setRecordingFolder(const std::string& folder, std::string* error) {
+  const std::string previous = folder_;
+  folder_ = folder;
+  const std::string problem = recordingFolderProblem();
+  if (problem.empty()) return true;
+  folder_ = previous;
+  if (error) *error = problem;
+  return false;
+}
+
+std::string RuntimeSession::recordingFolderProblem() const {
+  try {
+    return output::RowFile::probe(recording::newRecordingPath(folder_, "probe"));
+  } catch (const std::exception& e) {
+    return e.what();
   }
 }
 
 void RuntimeSession::finishRecording(const char* why) {
   if (!recorder_.active()) return;
   const LoopStatus s = status();
-  recorder_.finish({{"end", why},
-                    {"final_state", loopStateName(s.state)},
-                    {"fault", faultMessage(s.fault)},
-                    {"loop_period_p99_us", s.period.p99_us},
-                    {"overruns", static_cast<double>(s.overruns)}});
+  const bool ok = recorder_.finish({{"end", why},
+                                    {"final_state", loopStateName(s.state)},
+                                    {"fault", faultMessage(s.fault)},
+                                    {"loop_period_p99_us", s.period.p99_us},
+                                    {"overruns", static_cast<double>(s.overruns)}});
+  if (!ok && recording_failure_.empty()) recording_failure_ = recorder_.failure();
   idle_samples_since_run_ = -1;
 }
 

@@ -51,7 +51,7 @@ class RuntimeSession final : public ui::RuntimeLink {
   bool onSimulator() const override { return simulator_ != nullptr; }
   std::string backendName() const override;
 
-  void start() override;
+  bool start(std::string* why_not) override;
   void stop() override;
   void reset() override;
   void emergencyStop() override;
@@ -59,6 +59,7 @@ class RuntimeSession final : public ui::RuntimeLink {
   void setParameters(const RuntimeParameters& p) override;
   RuntimeParameters parameters() const override;
   LoopStatus status() const override;
+  /// The loop's status; after disconnect(), the one it ended with (after the stop ramp).
   /// The backend's link counters; after disconnect(), those it ended with.
   LinkCounters counters() const override;
   std::size_t drainTelemetry(std::vector<TelemetrySample>* out) override;
@@ -66,8 +67,17 @@ class RuntimeSession final : public ui::RuntimeLink {
   void pushPayload(Coord axis, double delta_rad_per_s) override;
   bool setSimulatorOptions(const ui::SimulatorOptions& options, std::string* error) override;
   std::string recordingFolder() const override { return folder_; }
+  bool setRecordingFolder(const std::string& folder, std::string* error) override;
+  std::string recordingFolderProblem() const override;
+  void setRecordingEnabled(bool on) override { recording_enabled_ = on; }
+  bool recordingEnabled() const override { return recording_enabled_; }
   std::string currentRecording() const override;
+  std::string recordingFailure() const override { return recording_failure_; }
+  void acknowledgeRecordingFailure() override { recording_failure_.clear(); }
 
+  /// The serial link's own description once connected ("connected: device 'NAME' (id ...)",
+  /// the device's text escaped); empty on the simulator.
+  std::string linkText() const;
   /// Restarts the loop's period statistics (benchmarks measure a phase of a run).
   void clearLoopStatistics() {
     if (loop_) loop_->clearStatistics();
@@ -78,8 +88,9 @@ class RuntimeSession final : public ui::RuntimeLink {
 
  private:
   bool launch(std::unique_ptr<HardwareInterface> backend, std::string* error);
-  void beginRecording();
+  bool beginRecording(std::string* error);
   void finishRecording(const char* why);
+  void watchRecorder();
   void trackRunEnd(const std::vector<TelemetrySample>& fresh);
 
   SessionConfig config_;
@@ -94,6 +105,9 @@ class RuntimeSession final : public ui::RuntimeLink {
   std::string last_recording_;
   long idle_samples_since_run_ = -1;  ///< -1: no run being recorded
   LinkCounters last_counters_;        ///< of the last backend, after disconnect()
+  LoopStatus last_status_;            ///< of the last loop, after disconnect() (after the ramp)
+  bool recording_enabled_ = true;
+  std::string recording_failure_;  ///< sticky until acknowledged
 };
 
 }  // namespace cranelab::app

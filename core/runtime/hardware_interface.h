@@ -53,6 +53,7 @@ struct LinkCounters {
   std::uint64_t frames_lost = 0;       ///< gaps in the sensor sequence numbers
   std::uint64_t frames_repeated = 0;   ///< a sequence number seen again
   std::uint64_t frames_corrupted = 0;  ///< CRC or framing failures
+  std::uint64_t frames_resynced = 0;   ///< implausible sequence jumps taken as a new base
   std::uint64_t frames_sent = 0;
 };
 

@@ -22,6 +22,7 @@ DeviceConfig deviceConfig(const EmulatorOptions& options) {
   config.x0_m = options.x0_m;
   config.watchdog_us = static_cast<std::uint64_t>(options.watchdog_ms) * 1000;
   if (options.protocol_version != 0) config.protocol_version = options.protocol_version;
+  if (options.firmware_text) config.firmware = *options.firmware_text;
   return config;
 }
 
@@ -112,6 +113,7 @@ std::optional<ExitReason> EmulatorLoop::due(double t_s) {
   }
   if (options_.duration_s && t_s >= *options_.duration_s) return ExitReason::kDuration;
   silent_ = options_.stop_answering_after_s && t_s >= *options_.stop_answering_after_s;
+  garbage_ = options_.garbage_after_s && t_s >= *options_.garbage_after_s;
   return std::nullopt;
 }
 
@@ -164,7 +166,11 @@ void EmulatorLoop::emit(const protocol::Frame& frame, std::uint64_t now_us) {
   }
   protocol::WireBuffer wire{};
   const std::size_t n = protocol::encodeFrame(frame, wire);
-  if (sensor && injector_.apply(std::span(wire.data(), n)) == FrameFate::kDrop) return;
+  if (garbage_) {
+    injector_.garble(std::span(wire.data(), n));  // instead of the frame: no valid frame at all
+  } else if (sensor && injector_.apply(std::span(wire.data(), n)) == FrameFate::kDrop) {
+    return;
+  }
   if (tx_.size() > kMaxBacklogBytes) {  // drop whole frames rather than tear one
     counters_.sensor_overflow += sensor;
     return;
@@ -195,7 +201,7 @@ std::string EmulatorLoop::summaryJson(ExitReason reason) const {
   os << "{\"exit\":\"" << kReasons[static_cast<int>(reason)] << "\",\"t_exit_s\":" << t_exit_s_
      << ",\"sensor_generated\":" << counters_.sensor_generated
      << ",\"sensor_sent\":" << counters_.sensor_sent << ",\"sensor_dropped\":" << inj.dropped
-     << ",\"sensor_corrupted\":" << inj.corrupted
+     << ",\"sensor_corrupted\":" << inj.corrupted << ",\"garbage_bytes\":" << inj.garbage_bytes
      << ",\"sensor_overflow\":" << counters_.sensor_overflow
      << ",\"sensor_silenced\":" << counters_.sensor_silenced
      << ",\"sensor_delayed_at_exit\":" << delay_.pending()

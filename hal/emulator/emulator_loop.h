@@ -71,6 +71,7 @@ class EmulatorLoop {
   std::vector<std::uint8_t> tx_;  ///< bytes the pty has not taken yet
   std::vector<protocol::Frame> replies_;
   bool silent_ = false;
+  bool garbage_ = false;  ///< --garbage-after: random bytes in place of every frame
   bool realtime_ = false;
   bool stream_restarted_ = false;  ///< a Hello linked the device: tick at once
   LoopCounters counters_;

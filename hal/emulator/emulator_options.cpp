@@ -6,6 +6,8 @@
 #include <map>
 #include <string_view>
 
+#include "protocol/frames.h"
+
 namespace cranelab::emulator {
 namespace {
 
@@ -61,6 +63,15 @@ const std::map<std::string_view, OptionSpec>& specs() {
       {"--stop-answering-after",
        {"a positive number of seconds",
         [](auto v, auto* o) { return positiveSeconds(v, &o->stop_answering_after_s); }}},
+      {"--garbage-after",
+       {"a positive number of seconds",
+        [](auto v, auto* o) { return positiveSeconds(v, &o->garbage_after_s); }}},
+      {"--firmware-text",
+       {"a text of at most 32 bytes",
+        [](auto v, auto* o) {
+          o->firmware_text = std::string(v);
+          return v.size() <= protocol::kFirmwareTextSize;
+        }}},
       {"--duration",
        {"a positive number of seconds",
         [](auto v, auto* o) { return positiveSeconds(v, &o->duration_s); }}},
@@ -85,6 +96,16 @@ const std::map<std::string_view, OptionSpec>& specs() {
   return kSpecs;
 }
 
+// Options without a value.
+const std::map<std::string_view, std::function<void(EmulatorOptions*)>>& flagSpecs() {
+  static const std::map<std::string_view, std::function<void(EmulatorOptions*)>> kFlags{
+      {"--help", [](auto* o) { o->help = true; }},
+      {"-h", [](auto* o) { o->help = true; }},
+      {"--garbage-only", [](auto* o) { o->garbage_after_s = 0.0; }},
+  };
+  return kFlags;
+}
+
 std::string applyOption(std::string_view name, std::string_view value, EmulatorOptions* out) {
   const auto it = specs().find(name);
   if (it == specs().end()) return "unknown option '" + std::string(name) + "' (see --help)";
@@ -98,8 +119,8 @@ std::string applyOption(std::string_view name, std::string_view value, EmulatorO
 std::string parseEmulatorOptions(int argc, const char* const* argv, EmulatorOptions* out) {
   for (int i = 1; i < argc; ++i) {
     std::string_view arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      out->help = true;
+    if (const auto flag = flagSpecs().find(arg); flag != flagSpecs().end()) {
+      flag->second(out);
       continue;
     }
     std::string_view name = arg, value;
@@ -130,12 +151,18 @@ pty's slave path as the first line of stdout, and one JSON line of frame counts 
   --delay-ms N               delay everything the device sends by N ms (default 0)
   --disconnect-after S       close the pty after S seconds and exit (a pulled cable)
   --stop-answering-after S   after S seconds keep the pty open but send nothing
+  --garbage-after S          after S seconds send random bytes in place of every frame
+                             (a firmware CRC bug, a wrong baud rate: no valid frame)
+  --garbage-only             the same from the start: not even the HelloAck is valid
   --watchdog-ms N            the command watchdog, ms (default 50, as the protocol says)
   --duration S               exit after S seconds (default: run until SIGINT/SIGTERM)
   --seed N                   seed of the fault injection (default 1)
   --x0 M                     initial trolley position in metres (default 0)
   --model paper|lagrange     plant model (default paper)
   --protocol-version N       announce another protocol version (for tests)
+  --firmware-text TEXT       the HelloAck's firmware text, at most 32 bytes, sent as
+                             given (control characters too, e.g. $'\e[2J\r\nforged' in
+                             bash: the host must show them escaped)
   --link PATH                also make PATH a symlink to the pty slave
 )";
 }

@@ -15,12 +15,16 @@ struct EmulatorOptions {
   int watchdog_ms = 50;                      ///< the command watchdog (docs/serial-protocol.md 7)
   std::optional<double> disconnect_after_s;  ///< close the pty master and exit
   std::optional<double> stop_answering_after_s;  ///< keep the pty open, send nothing
-  std::optional<double> duration_s;              ///< exit normally after this time
+  /// From this time on (0: from the start, --garbage-only) every frame the device
+  /// would send goes out as as many random bytes: a link without one valid frame.
+  std::optional<double> garbage_after_s;
+  std::optional<double> duration_s;  ///< exit normally after this time
   std::uint64_t seed = 1;
   double x0_m = 0.0;
   ModelKind model = ModelKind::kPaper;
-  std::uint16_t protocol_version = 0;  ///< 0: the protocol's own (a test hook for mismatches)
-  std::string link_path;               ///< if set, a symlink to the pty slave
+  std::uint16_t protocol_version = 0;        ///< 0: the protocol's own (a test hook for mismatches)
+  std::optional<std::string> firmware_text;  ///< the HelloAck's text (raw bytes, at most 32)
+  std::string link_path;                     ///< if set, a symlink to the pty slave
   bool help = false;
 };
 

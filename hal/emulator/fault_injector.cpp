@@ -22,4 +22,9 @@ FrameFate FaultInjector::apply(std::span<std::uint8_t> wire_frame) {
   return FrameFate::kCorrupt;
 }
 
+void FaultInjector::garble(std::span<std::uint8_t> bytes) {
+  for (std::uint8_t& byte : bytes) byte = static_cast<std::uint8_t>(rng_());
+  counts_.garbage_bytes += bytes.size();
+}
+
 }  // namespace cranelab::emulator

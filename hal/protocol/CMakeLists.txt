@@ -7,6 +7,7 @@ add_library(cranelab_protocol STATIC
   encoder_scale.cpp
   stream_decoder.cpp
   link_statistics.cpp
+  printable_text.cpp
 )
 target_include_directories(cranelab_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_features(cranelab_protocol PUBLIC cxx_std_20)

@@ -9,9 +9,16 @@ SequenceVerdict LinkStatistics::accept(std::uint32_t sequence) {
     ++accepted_;
     return SequenceVerdict::kFirst;
   }
-  // Modular difference read as signed: wrap-around at 2^32 is an ordinary step,
-  // anything up to 2^31 behind is a repeat.
-  const auto delta = static_cast<std::int32_t>(sequence - last_);
+  // Modular difference read as signed: wrap-around at 2^32 is an ordinary step.
+  // In 64 bits, so that the magnitude of -2^31 does not overflow.
+  const std::int64_t delta = static_cast<std::int32_t>(sequence - last_);
+  const std::int64_t magnitude = delta < 0 ? -delta : delta;
+  if (magnitude > static_cast<std::int64_t>(kMaxPlausibleSequenceJump)) {
+    last_ = sequence;
+    ++accepted_;
+    ++resyncs_;
+    return SequenceVerdict::kResync;
+  }
   if (delta <= 0) {
     ++repeated_;
     return SequenceVerdict::kRepeated;

@@ -6,10 +6,12 @@ bool StreamDecoder::next(std::span<const std::uint8_t>& input, Frame* out) {
   while (!input.empty()) {
     const std::uint8_t byte = input.front();
     input = input.subspan(1);
+    ++stats_.bytes;
     if (byte == 0x00) {
       if (finishFrame(out)) return true;
       continue;
     }
+    ++frame_bytes_;
     if (size_ == buffer_.size()) {
       overflow_ = true;  // keep discarding until the delimiter
       continue;
@@ -22,12 +24,15 @@ bool StreamDecoder::next(std::span<const std::uint8_t>& input, Frame* out) {
 bool StreamDecoder::finishFrame(Frame* out) {
   if (size_ == 0 && !overflow_) return false;  // idle delimiters are allowed
   const DecodeError error = overflow_ ? DecodeError::kLength : decodeBuffered(out);
+  const std::uint64_t frame_bytes = frame_bytes_ + 1;  // and its delimiter
   reset();
   if (error != DecodeError::kNone) {
     reject(error);
+    stats_.invalid_bytes += frame_bytes;
     return false;
   }
   ++stats_.frames;
+  stats_.frame_bytes += frame_bytes;
   return true;
 }
 
@@ -49,6 +54,7 @@ void StreamDecoder::reject(DecodeError error) {
 
 void StreamDecoder::reset() {
   size_ = 0;
+  frame_bytes_ = 0;
   overflow_ = false;
 }
 

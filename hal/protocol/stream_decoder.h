@@ -19,6 +19,16 @@ struct DecoderStats {
   std::uint64_t framing_errors = 0;    ///< COBS errors, wrong lengths, overlong frames
   std::uint64_t unknown_types = 0;     ///< valid CRC but unknown type (newer peer?)
   std::uint8_t last_unknown_type = 0;  ///< the type byte of the last of those
+  std::uint64_t bytes = 0;             ///< every byte consumed
+  std::uint64_t frame_bytes = 0;       ///< bytes of valid frames, their delimiter included
+  /// Bytes of rejected frames, their delimiter included (the bytes of a frame still
+  /// being collected are counted once its delimiter arrives). Idle delimiters are
+  /// not invalid.
+  std::uint64_t invalid_bytes = 0;
+
+  /// Bytes that are not part of a valid frame: rejected frames, idle delimiters and
+  /// the frame still being collected.
+  std::uint64_t bytesOutsideFrames() const { return bytes - frame_bytes; }
 };
 
 class StreamDecoder {
@@ -29,6 +39,9 @@ class StreamDecoder {
   bool next(std::span<const std::uint8_t>& input, Frame* out);
 
   const DecoderStats& stats() const { return stats_; }
+  /// Bytes of the frame being collected (no delimiter yet), discarded ones included:
+  /// more than kMaxEncodedFrame can no longer be a valid frame.
+  std::uint64_t pendingBytes() const { return frame_bytes_; }
   /// Forgets a partial frame, e.g. after the port was reopened.
   void reset();
 
@@ -39,7 +52,8 @@ class StreamDecoder {
 
   std::array<std::uint8_t, kMaxEncodedFrame> buffer_{};
   std::size_t size_ = 0;
-  bool overflow_ = false;  ///< the current frame is too long: skip to the next 0x00
+  std::uint64_t frame_bytes_ = 0;  ///< bytes of the current frame, discarded ones included
+  bool overflow_ = false;          ///< the current frame is too long: skip to the next 0x00
   DecoderStats stats_;
 };
 

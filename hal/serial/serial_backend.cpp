@@ -154,6 +154,7 @@ LinkCounters SerialBackend::counters() const {
   c.frames_lost = shared_->frames_lost.load(std::memory_order_relaxed);
   c.frames_repeated = shared_->frames_repeated.load(std::memory_order_relaxed);
   c.frames_corrupted = shared_->frames_corrupted.load(std::memory_order_relaxed);
+  c.frames_resynced = shared_->frames_resynced.load(std::memory_order_relaxed);
   c.frames_sent = shared_->frames_sent.load(std::memory_order_relaxed);
   return c;
 }
@@ -167,6 +168,10 @@ std::uint64_t SerialBackend::commandsDropped() const {
   return shared_->commands.dropped() + shared_->commands_dropped.load(std::memory_order_relaxed);
 }
 
+std::uint64_t SerialBackend::sequenceResyncs() const {
+  return shared_->frames_resynced.load(std::memory_order_relaxed);
+}
+
 std::uint64_t SerialBackend::faultsReceived() const {
   return shared_->faults_received.load(std::memory_order_relaxed);
 }
@@ -177,14 +182,26 @@ std::uint16_t SerialBackend::lastFaultCode() const {
 
 HwResult SerialBackend::linkError() const {
   std::unique_lock<std::mutex> lock(shared_->reason_mutex, std::try_to_lock);
-  if (lock.owns_lock() && !shared_->reason.empty()) return HwResult::error(shared_->reason);
+  // A link that has just come up has the device as its text: not an error reason.
+  if (lock.owns_lock() && !shared_->reason.empty() && shared_->reason.rfind("connected: ", 0) != 0)
+    return HwResult::error(shared_->reason);
   return HwResult::error("serial port " + config_.port + " is not connected");
 }
 
 HwResult SerialBackend::staleError(double silence_s) const {
-  return HwResult::error("serial port " + config_.port + ": no sensor frame for " +
-                         std::to_string(static_cast<int>(silence_s * 1000)) +
-                         " ms (the device stopped answering)");
+  const std::string ms = std::to_string(static_cast<int>(silence_s * 1000));
+  const std::uint64_t invalid = shared_->invalid_bytes_since_sensor.load(std::memory_order_relaxed);
+  const std::uint64_t others = shared_->frames_since_sensor.load(std::memory_order_relaxed);
+  const std::string port = "serial port " + config_.port + ": ";
+  if (invalid == 0)
+    return HwResult::error(port + "no sensor frame for " + ms +
+                           " ms (the device stopped answering)");
+  // Bytes keep coming but do not decode: a firmware CRC bug, a wrong baud rate, noise.
+  if (others == 0)
+    return HwResult::error(port + "no valid frame in " + ms + " ms (" + std::to_string(invalid) +
+                           " bytes of invalid data)");
+  return HwResult::error(port + "no sensor frame for " + ms + " ms (" + std::to_string(invalid) +
+                         " bytes of invalid data, " + std::to_string(others) + " other frames)");
 }
 
 }  // namespace cranelab

@@ -12,9 +12,12 @@
 // port thread. counters(), linkState() and linkReason() are safe from any thread.
 //
 // Errors. read() returns kError with a reason while the link is down ("serial port
-// /dev/pts/3 disconnected: ...") and when no sensor frame came for
-// stale_timeout_s; the port thread keeps reopening the port every 500 ms, so read()
-// returns kOk again once the device is back. Error paths may allocate.
+// /dev/pts/3: device closed (hang-up)", "serial port /dev/pts/3 disconnected: <OS
+// reason>") and when no sensor frame came for stale_timeout_s ("no sensor frame for
+// N ms (the device stopped answering)", or "no valid frame in N ms (M bytes of
+// invalid data)" when bytes kept coming); the port thread keeps reopening the port
+// every 500 ms, so read() returns kOk again once the device is back. Error paths may
+// allocate.
 #include <QtGlobal>
 #include <memory>
 #include <string>
@@ -46,9 +49,15 @@ class SerialBackend final : public HardwareInterface {
   LinkCounters counters() const override;
   Vec4 encoderResolution() const override;  ///< protocol v1's encoder scale
 
-  /// Any thread: where the link stands, and why it is not connected.
+  /// Any thread: where the link stands, and its text: why it is not connected, or
+  /// while connected which device answered, "connected: device 'crane-fw 2.3.1'
+  /// (id 0x00000042)" (device text escaped, protocol/printable_text.h).
   LinkState linkState() const { return shared_->state.load(std::memory_order_acquire); }
   std::string linkReason() const;
+  /// Any thread: sensor sequence jumps too large to be loss (more than
+  /// protocol::kMaxPlausibleSequenceJump frames either way), each taken as a new
+  /// base and counted here once instead of in frames_lost / frames_repeated.
+  std::uint64_t sequenceResyncs() const;
   /// Any thread: commands never sent, because the queue to the port thread was full
   /// (it did not run for 64 ms) or the port did not drain its write backlog.
   std::uint64_t commandsDropped() const;

@@ -41,13 +41,21 @@ struct SerialLinkShared {
   std::atomic<std::uint64_t> frames_lost{0};
   std::atomic<std::uint64_t> frames_repeated{0};
   std::atomic<std::uint64_t> frames_corrupted{0};
+  /// Implausible sensor sequence jumps taken as a new base (protocol/link_statistics.h).
+  std::atomic<std::uint64_t> frames_resynced{0};
   std::atomic<std::uint64_t> frames_sent{0};
   std::atomic<std::uint64_t> commands_dropped{0};  ///< write backlog full
   std::atomic<std::uint64_t> faults_received{0};
   std::atomic<std::uint16_t> last_fault_code{0};
+  // Since the last accepted sensor frame (or the handshake): what the stale-frame
+  // error says about a silence, "stopped answering" or "no valid frame".
+  std::atomic<std::uint64_t> invalid_bytes_since_sensor{0};  ///< of rejected frames
+  std::atomic<std::uint64_t> frames_since_sensor{0};         ///< other valid frames
 
-  /// Why the link is not connected; written under the mutex by the port thread.
-  /// The loop only try_locks it (see SerialBackend::linkError()).
+  /// The link state's text: why the link is not connected, or, while connected, which
+  /// device answered ("connected: device 'crane-fw 2.3.1' (id 0x00000042)"). Device
+  /// text in it is escaped (protocol/printable_text.h). Written under the mutex by the
+  /// port thread; the loop only try_locks it (see SerialBackend::linkError()).
   mutable std::mutex reason_mutex;
   std::string reason;
 

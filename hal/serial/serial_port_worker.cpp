@@ -1,13 +1,18 @@
 #include "serial_port_worker.h"
 
+#include <poll.h>
+
 #include <QSocketNotifier>
 #include <QThread>
 #include <QTimer>
 #include <array>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 
 #include "protocol/encoder_scale.h"
+#include "protocol/printable_text.h"
 
 namespace cranelab {
 namespace {
@@ -22,6 +27,26 @@ std::uint64_t monotonicMicroseconds() {
   const auto now = std::chrono::steady_clock::now().time_since_epoch();
   return static_cast<std::uint64_t>(
       std::chrono::duration_cast<std::chrono::microseconds>(now).count());
+}
+
+/// "device 'crane-fw 2.3.1' (id 0x00000042)", the firmware text escaped.
+std::string deviceText(const protocol::HelloAckFrame& ack) {
+  return "device '" + protocol::printableDeviceText(ack.firmwareText()) + "' (id " +
+         hex32(ack.device_id) + ")";
+}
+
+/// errno values with which a read or ioctl fails once the other end is gone: EIO
+/// (pty master closed, tty hung up), ENXIO (USB device removed), ENOTTY (the tty
+/// ioctls Qt runs on a hung-up pty fail with it).
+bool isHangUpErrno(int e) {
+  return e == EIO || e == ENXIO || e == ENOTTY;
+}
+
+/// Whether poll() reports a hang-up on the port's descriptor right now.
+bool pollHangUp(int fd) {
+  if (fd < 0) return false;
+  pollfd p{fd, POLLIN, 0};
+  return ::poll(&p, 1, 0) > 0 && (p.revents & POLLHUP) != 0;
 }
 
 }  // namespace
@@ -101,6 +126,7 @@ void SerialPortWorker::beginHandshake() {
   if (!was_connected_)
     shared_->setState(LinkState::kHandshaking, "waiting for the version handshake");
   handshake_clock_.start();
+  at_handshake_ = decoder_.stats();
   send(protocol::HelloFrame{});
   handshake_timer_->start(config_.hello_interval_ms);
 }
@@ -108,11 +134,30 @@ void SerialPortWorker::beginHandshake() {
 void SerialPortWorker::onHandshakeTimer() {
   if (!was_connected_ && handshake_clock_.elapsed() >= config_.handshake_timeout_ms) {
     handshake_timer_->stop();
-    fail(portText() + ": no answer to the version handshake within " +
-         std::to_string(config_.handshake_timeout_ms) + " ms (is a CraneLab device connected?)");
+    fail(handshakeTimeoutReason());
     return;
   }
   send(protocol::HelloFrame{});
+}
+
+std::string SerialPortWorker::handshakeTimeoutReason() const {
+  const protocol::DecoderStats& now = decoder_.stats();
+  const std::uint64_t bytes = now.bytes - at_handshake_.bytes;
+  const std::uint64_t frames = now.frames - at_handshake_.frames;
+  const std::uint64_t invalid = now.bytesOutsideFrames() - at_handshake_.bytesOutsideFrames();
+  const std::string ms = std::to_string(config_.handshake_timeout_ms);
+  if (bytes == 0) {
+    return portText() + ": no answer to the version handshake within " + ms +
+           " ms: no bytes received (is a CraneLab device connected?)";
+  }
+  if (frames == 0) {
+    // What a wrong baud rate, another protocol or a firmware CRC bug looks like.
+    return portText() + ": no valid frame in " + ms + " ms (" + std::to_string(invalid) +
+           " bytes of invalid data)";
+  }
+  return portText() + ": no answer to the version handshake within " + ms + " ms (" +
+         std::to_string(frames) + " valid frames, none a HelloAck; " + std::to_string(invalid) +
+         " bytes of invalid data)";
 }
 
 void SerialPortWorker::onReconnectTimer() {
@@ -140,13 +185,31 @@ void SerialPortWorker::onReadyRead() {
 }
 
 void SerialPortWorker::onError(QSerialPort::SerialPortError error) {
+  const int errno_value = errno;  // of the failed call that raised the error, if any
   const bool fatal = error == QSerialPort::ReadError || error == QSerialPort::ResourceError ||
                      error == QSerialPort::WriteError;
   if (!fatal || !port_->isOpen()) return;  // e.g. no DTR on a pty; repeats after close
-  const std::string why = port_->errorString().toStdString();
+  const std::string why = portErrorReason(error, errno_value);
   port_->close();
   port_->clearError();
-  fail(portText() + " disconnected: " + why);
+  fail(why);
+}
+
+std::string SerialPortWorker::portErrorReason(QSerialPort::SerialPortError error,
+                                              int errno_value) const {
+  // When the other end goes away, Qt's text is whatever errno its last call left:
+  // typically "Inappropriate ioctl for device" (ENOTTY) or "Input/output error" (EIO),
+  // which tells a user nothing. The descriptor's POLLHUP is the direct evidence.
+  const QString text = port_->errorString();
+  const bool read_side = error == QSerialPort::ReadError || error == QSerialPort::ResourceError;
+  bool hung_up = pollHangUp(static_cast<int>(port_->handle()));
+  if (read_side) {
+    hung_up = hung_up || isHangUpErrno(errno_value);
+    for (const int e : {EIO, ENXIO, ENOTTY})
+      hung_up = hung_up || text == QString::fromLocal8Bit(std::strerror(e));
+  }
+  if (hung_up) return portText() + ": device closed (hang-up)";
+  return portText() + " disconnected: " + text.toStdString();
 }
 
 void SerialPortWorker::onWakeup() {
@@ -172,19 +235,20 @@ void SerialPortWorker::onHelloAck(const protocol::HelloAckFrame& ack) {
   handshake_timer_->stop();
   if (ack.protocol_version != protocol::kProtocolVersion) {
     fail(portText() + ": protocol version mismatch: host speaks " +
-         std::to_string(protocol::kProtocolVersion) + ", device '" +
-         std::string(ack.firmwareText()) + "' (id " + hex32(ack.device_id) + ") speaks " +
+         std::to_string(protocol::kProtocolVersion) + ", " + deviceText(ack) + " speaks " +
          std::to_string(ack.protocol_version));
     return;
   }
   sensor_stats_.restart();  // the device restarts its sequence at every HelloAck
   was_connected_ = true;
-  shared_->setState(LinkState::kConnected, {});
+  at_sensor_ = decoder_.stats();  // silence and invalid data count from the handshake
+  shared_->setState(LinkState::kConnected, "connected: " + deviceText(ack));
 }
 
 void SerialPortWorker::onSensor(const protocol::SensorDataFrame& frame) {
   if (shared_->state.load() != LinkState::kConnected) return;  // stale, from before the ack
   if (sensor_stats_.accept(frame.sequence) == protocol::SequenceVerdict::kRepeated) return;
+  at_sensor_ = decoder_.stats();  // exact: the decoder stopped right after this frame
   SensorFrame& out = shared_->sensor.back();
   const auto q = protocol::kEncoderScaleV1.toSi(frame.counts);
   out.q = Vec4(q[0], q[1], q[2], q[3]);
@@ -232,6 +296,15 @@ void SerialPortWorker::publishCounters() {
   shared_->frames_corrupted.store(rx.corrupted, std::memory_order_relaxed);
   shared_->frames_lost.store(sensor_stats_.lost(), std::memory_order_relaxed);
   shared_->frames_repeated.store(sensor_stats_.repeated(), std::memory_order_relaxed);
+  shared_->frames_resynced.store(sensor_stats_.resyncs(), std::memory_order_relaxed);
+  // Rejected frames, and a frame already too long to be one; not the few bytes of a
+  // frame still arriving (a device that stops mid-frame has stopped answering).
+  const std::uint64_t pending = decoder_.pendingBytes();
+  shared_->invalid_bytes_since_sensor.store(
+      rx.invalid_bytes - at_sensor_.invalid_bytes +
+          (pending > protocol::kMaxEncodedFrame ? pending : 0),
+      std::memory_order_relaxed);
+  shared_->frames_since_sensor.store(rx.frames - at_sensor_.frames, std::memory_order_relaxed);
 }
 
 }  // namespace cranelab

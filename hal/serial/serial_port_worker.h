@@ -52,6 +52,12 @@ class SerialPortWorker : public QObject {
   /// The link failed: before it was ever up (configure fails) or after (reconnect).
   void fail(const std::string& reason);
   std::string portText() const;
+  /// The handshake gave up: says whether nothing, only invalid data, or only other
+  /// frames arrived.
+  std::string handshakeTimeoutReason() const;
+  /// The reason of a fatal port error; "device closed (hang-up)" when the other end
+  /// went away (pty master closed, USB device unplugged).
+  std::string portErrorReason(QSerialPort::SerialPortError error, int errno_value) const;
   void publishCounters();
 
   std::shared_ptr<SerialLinkShared> shared_;
@@ -64,6 +70,10 @@ class SerialPortWorker : public QObject {
   protocol::StreamDecoder decoder_;
   protocol::LinkStatistics sensor_stats_;
   bool was_connected_ = false;  ///< once up, failures lead to reconnecting
+  /// The decoder's statistics at the start of the handshake and at the last accepted
+  /// sensor frame: what arrived since is their difference with the current ones.
+  protocol::DecoderStats at_handshake_;
+  protocol::DecoderStats at_sensor_;
   QElapsedTimer handshake_clock_;
   QElapsedTimer since_sent_;
   std::uint32_t heartbeat_sequence_ = 0;

@@ -33,6 +33,12 @@ QJsonObject EmulatorProcess::stop() {
   return waitForSummary(3000);
 }
 
+void EmulatorProcess::kill() {
+  if (process_.state() == QProcess::NotRunning) return;
+  process_.kill();
+  process_.waitForFinished(3000);
+}
+
 std::string EmulatorProcess::standardError() {
   return process_.readAllStandardError().toStdString();
 }

@@ -22,6 +22,8 @@ class EmulatorProcess {
   QJsonObject waitForSummary(int timeout_ms);
   /// SIGTERM, then the summary.
   QJsonObject stop();
+  /// SIGKILL (a crashed device: no summary), and waits for the exit.
+  void kill();
   std::string standardError();
 
  private:

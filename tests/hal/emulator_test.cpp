@@ -2,6 +2,7 @@
 // handshake and watchdog, and the fault injector.
 #include <gtest/gtest.h>
 
+#include <string>
 #include <vector>
 
 #include "delay_line.h"
@@ -38,6 +39,24 @@ TEST(EmulatorOptions, ParsesEveryOption) {
   EXPECT_DOUBLE_EQ(*o.duration_s, 3.0);
   EXPECT_EQ(o.model, ModelKind::kLagrange);
   EXPECT_EQ(o.link_path, "/tmp/x");
+  EXPECT_FALSE(o.garbage_after_s);
+  EXPECT_FALSE(o.firmware_text);
+}
+
+TEST(EmulatorOptions, ParsesTheLinkGarbageAndFirmwareTextOptions) {
+  EmulatorOptions o;
+  ASSERT_EQ(parse({"--garbage-only", "--firmware-text", "\x1b[2J\r\nforged"}, &o), "");
+  EXPECT_DOUBLE_EQ(*o.garbage_after_s, 0.0);
+  EXPECT_EQ(*o.firmware_text, "\x1b[2J\r\nforged");
+  EmulatorOptions later;
+  ASSERT_EQ(parse({"--garbage-after=1.5", "--firmware-text="}, &later), "");
+  EXPECT_DOUBLE_EQ(*later.garbage_after_s, 1.5);
+  EXPECT_EQ(*later.firmware_text, "");
+  EXPECT_EQ(
+      parse({"--firmware-text", std::string(33, 'x').c_str()}, &o),
+      "--firmware-text expects a text of at most 32 bytes, got '" + std::string(33, 'x') + "'");
+  EXPECT_NE(std::string(emulatorUsage()).find("--garbage-only"), std::string::npos);
+  EXPECT_NE(std::string(emulatorUsage()).find("--firmware-text TEXT"), std::string::npos);
 }
 
 TEST(EmulatorOptions, BadValuesNameTheOptionAndTheExpectedForm) {
@@ -176,6 +195,25 @@ TEST(FaultInjector, DamagedFramesFailExactlyOnce) {
   EXPECT_NEAR(static_cast<double>(injector.counts().corrupted), 1500, 120);
   EXPECT_EQ(decoder.stats().corrupted, injector.counts().corrupted);
   EXPECT_EQ(decoder.stats().frames, sent - injector.counts().corrupted);
+}
+
+TEST(FaultInjector, GarbledFramesAreNeverValid) {
+  FaultInjector injector(0.0, 0.0, 4);
+  protocol::StreamDecoder decoder;
+  std::uint64_t sent = 0;
+  for (int i = 0; i < 5000; ++i) {
+    protocol::WireBuffer wire{};
+    const std::size_t n =
+        protocol::encodeFrame(protocol::SensorDataFrame{static_cast<std::uint32_t>(i)}, wire);
+    injector.garble(std::span(wire.data(), n));
+    sent += n;
+    std::span<const std::uint8_t> input(wire.data(), n);
+    Frame f;
+    EXPECT_FALSE(decoder.next(input, &f));
+  }
+  EXPECT_EQ(injector.counts().garbage_bytes, sent);
+  EXPECT_EQ(decoder.stats().frames, 0u);
+  EXPECT_EQ(decoder.stats().bytes, sent);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "protocol/encoder_scale.h"
 #include "protocol/frames.h"
 #include "protocol/link_statistics.h"
+#include "protocol/printable_text.h"
 #include "protocol/stream_decoder.h"
 
 namespace cranelab::protocol {
@@ -230,6 +231,27 @@ TEST(Frames, FirmwareTextIsCutAndUnpadded) {
   EXPECT_EQ(ack.firmwareText(), "fw");
 }
 
+// ---- Device text ------------------------------------------------------------
+
+TEST(PrintableDeviceText, KeepsPrintableAsciiAndEscapesEverythingElse) {
+  EXPECT_EQ(printableDeviceText("crane-fw 2.3.1"), "crane-fw 2.3.1");
+  EXPECT_EQ(printableDeviceText(" ~"), " ~");
+  EXPECT_EQ(printableDeviceText("\x1b[2J\r\nforged"), "\\x1b[2J\\x0d\\x0aforged");
+  EXPECT_EQ(printableDeviceText("a\\b"), "a\\\\b");  // a\b: the backslash doubled
+  EXPECT_EQ(printableDeviceText(std::string_view("\0\x7f\x80\xff", 4)), "\\x00\\x7f\\x80\\xff");
+  EXPECT_EQ(printableDeviceText("\xc3\xa9"), "\\xc3\\xa9");  // UTF-8 too: ASCII only out
+  EXPECT_EQ(printableDeviceText(""), "");
+}
+
+TEST(PrintableDeviceText, EveryByteComesOutPrintable) {
+  std::string all;
+  for (int b = 0; b < 256; ++b) all += static_cast<char>(b);
+  const std::string shown = printableDeviceText(all);
+  for (const char c : shown) EXPECT_TRUE(c >= 0x20 && c <= 0x7E) << static_cast<int>(c);
+  // 95 printable bytes kept (the backslash doubled), 161 others as four characters each.
+  EXPECT_EQ(shown.size(), 94u + 2u + 161u * 4u);
+}
+
 TEST(EncoderScale, DefaultsAndRoundTrip) {
   const EncoderScale& s = kEncoderScaleV1;
   EXPECT_EQ(s.toCounts({1.0, 0, 0, 0})[0], 100000);
@@ -385,6 +407,22 @@ TEST(StreamDecoder, ResynchronisesAfterRandomGarbage) {
   EXPECT_GT(guaranteed, 3000);
 }
 
+TEST(StreamDecoder, CountsValidAndInvalidBytes) {
+  const Bytes hb = wire(HeartbeatFrame{1, 2});
+  Bytes stream = {0x00};                                  // an idle delimiter: not invalid
+  stream.insert(stream.end(), {0x05, 0x11, 0x22, 0x00});  // 4 bytes of a rejected frame
+  stream.insert(stream.end(), hb.begin(), hb.end());      // a valid frame
+  stream.insert(stream.end(), {0x33, 0x44});              // a frame still being collected
+  StreamDecoder decoder;
+  ASSERT_EQ(decodeAll(decoder, stream, 3).size(), 1u);
+  const DecoderStats& st = decoder.stats();
+  EXPECT_EQ(st.bytes, stream.size());
+  EXPECT_EQ(st.frame_bytes, hb.size());
+  EXPECT_EQ(st.invalid_bytes, 4u);
+  EXPECT_EQ(st.bytesOutsideFrames(), 1u + 4u + 2u);
+  EXPECT_EQ(decoder.pendingBytes(), 2u);
+}
+
 TEST(StreamDecoder, OverlongFrameIsCountedOnceAndSkipped) {
   Bytes stream(kMaxEncodedFrame + 50, 0x55);
   stream.push_back(0x00);
@@ -396,6 +434,8 @@ TEST(StreamDecoder, OverlongFrameIsCountedOnceAndSkipped) {
   EXPECT_EQ(decoded[0], Frame(HeartbeatFrame{1, 2}));
   EXPECT_EQ(decoder.stats().corrupted, 1u);
   EXPECT_EQ(decoder.stats().framing_errors, 1u);
+  EXPECT_EQ(decoder.stats().invalid_bytes, kMaxEncodedFrame + 51) << "discarded bytes too";
+  EXPECT_EQ(decoder.pendingBytes(), 0u);
 }
 
 // ---- Sequence bookkeeping ---------------------------------------------------
@@ -431,6 +471,40 @@ TEST(LinkStatistics, RestartAcceptsANewSequenceWithoutCountingLoss) {
   EXPECT_EQ(s.accept(0), SequenceVerdict::kFirst);
   EXPECT_EQ(s.lost(), 0u);
   EXPECT_EQ(s.repeated(), 0u);
+}
+
+TEST(LinkStatistics, AForgedJumpIsAResyncNotBillionsOfLostFrames) {
+  LinkStatistics s;
+  s.accept(0);
+  s.accept(1);
+  EXPECT_EQ(s.accept(0x7FFFFFFFu), SequenceVerdict::kResync);  // 2^31 - 1, one forged frame
+  EXPECT_LE(s.lost(), std::uint64_t{kMaxPlausibleSequenceJump});
+  EXPECT_EQ(s.lost(), 0u);
+  EXPECT_EQ(s.resyncs(), 1u);
+  // The genuine stream goes on: far behind the forged base, so a resync back, not a
+  // repeat of every frame from now on.
+  EXPECT_EQ(s.accept(2), SequenceVerdict::kResync);
+  EXPECT_EQ(s.accept(3), SequenceVerdict::kInOrder);
+  EXPECT_EQ(s.lost(), 0u);
+  EXPECT_EQ(s.repeated(), 0u);
+  EXPECT_EQ(s.resyncs(), 2u);
+  EXPECT_EQ(s.accepted(), 5u);
+}
+
+TEST(LinkStatistics, JumpsUpToTheBoundAreLossOrRepeats) {
+  LinkStatistics s;
+  s.accept(5000);
+  EXPECT_EQ(s.accept(5000 + kMaxPlausibleSequenceJump), SequenceVerdict::kGap);
+  EXPECT_EQ(s.lost(), kMaxPlausibleSequenceJump - 1);
+  EXPECT_EQ(s.accept(5000), SequenceVerdict::kRepeated);  // exactly the bound behind
+  EXPECT_EQ(s.accept(6000 + kMaxPlausibleSequenceJump + 1), SequenceVerdict::kResync);
+  EXPECT_EQ(s.accept(0), SequenceVerdict::kResync);  // a restart without a handshake
+  EXPECT_EQ(s.accept(1), SequenceVerdict::kInOrder);
+  EXPECT_EQ(s.accept(0x80000001u), SequenceVerdict::kResync);  // 2^31 ahead or behind...
+  EXPECT_EQ(s.accept(1), SequenceVerdict::kResync);            // ... and back: int32 minimum
+  EXPECT_EQ(s.lost(), kMaxPlausibleSequenceJump - 1);
+  EXPECT_EQ(s.repeated(), 1u);
+  EXPECT_EQ(s.resyncs(), 4u);
 }
 
 TEST(LinkStatistics, MatchesARandomLossyRepeatingChannel) {

@@ -1,6 +1,7 @@
 // The serial backend against cranelab-emulator over a real pseudo-terminal:
 // handshake, frame flow, the watchdog, counters against injected faults,
-// disconnect detection, reconnection, and a device that falls silent.
+// disconnect detection, reconnection, a device that falls silent, and the messages
+// that tell these apart (device text escaped, hang-up, no bytes, invalid bytes).
 #include <gtest/gtest.h>
 #include <pty.h>
 #include <termios.h>
@@ -104,8 +105,9 @@ TEST(SerialBackend, FailsWithinTheTimeoutWhenTheDeviceDoesNotAnswer) {
   const HwResult r = backend.configure();
   const double elapsed_ms = msSince(start, Clock::now());
   EXPECT_FALSE(r.ok());
-  EXPECT_NE(r.reason.find("no answer to the version handshake within 500 ms"), std::string::npos)
-      << r.reason;
+  EXPECT_EQ(r.reason, std::string("serial port ") + name +
+                          ": no answer to the version handshake within 500 ms: no bytes received "
+                          "(is a CraneLab device connected?)");
   EXPECT_GE(elapsed_ms, 450.0);
   EXPECT_LT(elapsed_ms, 1500.0);
   ::close(master);
@@ -122,6 +124,64 @@ TEST(SerialBackend, RefusesADeviceWithAnotherProtocolVersion) {
       << r.reason;
   EXPECT_NE(r.reason.find("'cranelab-emulator 0.1.0'"), std::string::npos) << r.reason;
   EXPECT_NE(r.reason.find("speaks 2"), std::string::npos) << r.reason;
+}
+
+/// The number in "... (N bytes of invalid data)" (-1 if there is none).
+long long invalidBytesIn(const std::string& reason) {
+  const auto end = reason.find(" bytes of invalid data)");
+  const auto begin = reason.rfind('(', end);
+  if (end == std::string::npos || begin == std::string::npos) return -1;
+  return std::stoll(reason.substr(begin + 1, end - begin - 1));
+}
+
+bool allPrintable(const std::string& text) {
+  return std::all_of(text.begin(), text.end(), [](char c) { return c >= 0x20 && c <= 0x7E; });
+}
+
+// ESC [2J clears a terminal, CR LF starts a line the device writes: both escaped.
+constexpr const char* kForgedFirmware = "\x1b[2J\r\nforged";
+constexpr const char* kForgedFirmwareShown = "\\x1b[2J\\x0d\\x0aforged";
+
+TEST(SerialBackend, VersionMismatchShowsTheFirmwareTextEscaped) {
+  EmulatorProcess emulator(
+      {"--protocol-version", "2", "--firmware-text", kForgedFirmware, "--duration", "5"});
+  ASSERT_TRUE(emulator.started());
+  SerialBackend backend(configFor(emulator.ptyPath()));
+  const HwResult r = backend.configure();
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.reason.find(std::string("device '") + kForgedFirmwareShown + "' (id 0x454D5501)"),
+            std::string::npos)
+      << r.reason;
+  EXPECT_TRUE(allPrintable(r.reason)) << r.reason;
+}
+
+TEST(SerialBackend, ConnectedLinkNamesTheDeviceWithItsTextEscaped) {
+  EmulatorProcess emulator({"--firmware-text", kForgedFirmware, "--duration", "5"});
+  ASSERT_TRUE(emulator.started());
+  SerialBackend backend(tolerantConfigFor(emulator.ptyPath()));
+  ASSERT_TRUE(backend.configure().ok()) << backend.linkReason();
+  EXPECT_EQ(backend.linkReason(),
+            std::string("connected: device '") + kForgedFirmwareShown + "' (id 0x454D5501)");
+}
+
+TEST(SerialBackend, ConnectedLinkNamesTheDefaultEmulator) {
+  EmulatorProcess emulator({"--duration", "5"});
+  ASSERT_TRUE(emulator.started());
+  SerialBackend backend(tolerantConfigFor(emulator.ptyPath()));
+  ASSERT_TRUE(backend.configure().ok()) << backend.linkReason();
+  EXPECT_EQ(backend.linkReason(), "connected: device 'cranelab-emulator 0.1.0' (id 0x454D5501)");
+}
+
+TEST(SerialBackend, ADeviceSendingOnlyGarbageHasNoValidFrame) {
+  EmulatorProcess emulator({"--garbage-only", "--duration", "5"});
+  ASSERT_TRUE(emulator.started());
+  SerialBackend backend(configFor(emulator.ptyPath()));
+  const HwResult r = backend.configure();
+  ASSERT_FALSE(r.ok());
+  const std::string prefix = "serial port " + emulator.ptyPath() + ": no valid frame in 500 ms (";
+  EXPECT_EQ(r.reason.rfind(prefix, 0), 0u) << r.reason;
+  // It streams 39 random bytes per ms once a Hello came: thousands in 500 ms.
+  EXPECT_GT(invalidBytesIn(r.reason), 0) << r.reason;
 }
 
 TEST(SerialBackend, LifecycleMisuseIsAnError) {
@@ -290,7 +350,21 @@ TEST(SerialBackend, ReportsADisconnectWithin50ms) {
   EXPECT_GE(latency_ms, 0.0);
   EXPECT_LT(latency_ms, 50.0);
   const std::string& reason = steps.back().result.reason;
-  EXPECT_EQ(reason.rfind("serial port " + emulator.ptyPath() + " disconnected: ", 0), 0u) << reason;
+  EXPECT_EQ(reason, "serial port " + emulator.ptyPath() + ": device closed (hang-up)");
+  EXPECT_EQ(backend.linkState(), LinkState::kLost);
+}
+
+TEST(SerialBackend, AKilledDeviceIsReportedAsAHangUp) {
+  EmulatorProcess emulator({"--duration", "10"});
+  ASSERT_TRUE(emulator.started());
+  SerialBackend backend(tolerantConfigFor(emulator.ptyPath()));
+  ASSERT_TRUE(backend.configure().ok()) << backend.linkReason();
+  runLoop(backend, 0.2, never);
+  emulator.kill();  // SIGKILL: the kernel closes the pty master
+  const auto steps = runLoop(backend, 3.0, isError);
+  ASSERT_TRUE(isError(steps.back())) << "no error after the kill";
+  EXPECT_EQ(steps.back().result.reason,
+            "serial port " + emulator.ptyPath() + ": device closed (hang-up)");
   EXPECT_EQ(backend.linkState(), LinkState::kLost);
 }
 
@@ -329,6 +403,24 @@ TEST(SerialBackend, ReportsADeviceThatStopsAnswering) {
   const double silence_ms = (steps.back().t - last_fresh->t) * 1000;
   EXPECT_GT(silence_ms, 100.0);
   EXPECT_LT(silence_ms, 150.0);
+  EXPECT_EQ(invalidBytesIn(steps.back().result.reason), -1) << "nothing arrived at all";
+}
+
+TEST(SerialBackend, ALinkThatTurnsToGarbageHasNoValidFrame) {
+  EmulatorProcess emulator({"--garbage-after", "0.5", "--duration", "10"});
+  ASSERT_TRUE(emulator.started());
+  SerialBackendConfig config = configFor(emulator.ptyPath());
+  config.stale_timeout_s = 0.3;  // a stall of this shared machine is not the garbage
+  SerialBackend backend(config);
+  ASSERT_TRUE(backend.configure().ok()) << backend.linkReason();
+  const auto steps = runLoop(backend, 3.0, isError);
+  ASSERT_TRUE(isError(steps.back()));
+  const std::string& reason = steps.back().result.reason;
+  EXPECT_EQ(reason.rfind("serial port " + emulator.ptyPath() + ": no valid frame in ", 0), 0u)
+      << reason;
+  // 39 bytes per ms for 300 ms, unless the machine stalled the emulator meanwhile.
+  EXPECT_GT(invalidBytesIn(reason), 1000) << reason;
+  EXPECT_EQ(backend.linkState(), LinkState::kConnected) << "the port itself is fine";
 }
 
 }  // namespace

@@ -19,7 +19,14 @@ class FakeRuntimeLink final : public RuntimeLink {
   bool connected() const override { return connected_; }
   bool onSimulator() const override { return connected_; }
   std::string backendName() const override { return "fake"; }
-  void start() override { ++starts; }
+  bool start(std::string* why_not) override {
+    if (recording_enabled && !recording_problem.empty()) {
+      *why_not = recording_problem;
+      return false;
+    }
+    ++starts;
+    return true;
+  }
   void stop() override {}
   void reset() override {}
   void emergencyStop() override { ++estops; }
@@ -41,11 +48,27 @@ class FakeRuntimeLink final : public RuntimeLink {
     return true;
   }
   std::string recordingFolder() const override { return "/tmp"; }
+  bool setRecordingFolder(const std::string& folder, std::string* error) override {
+    if (folder == "/refused") {
+      *error = "cannot write '/refused': Permission denied";
+      return false;
+    }
+    recording_problem.clear();
+    return true;
+  }
+  std::string recordingFolderProblem() const override { return recording_problem; }
+  void setRecordingEnabled(bool on) override { recording_enabled = on; }
+  bool recordingEnabled() const override { return recording_enabled; }
   std::string currentRecording() const override { return {}; }
+  std::string recordingFailure() const override { return recording_failure; }
+  void acknowledgeRecordingFailure() override { recording_failure.clear(); }
 
   RuntimeParameters last;
   SimulatorOptions simulator_options;
   bool refuse_simulator_options = false;
+  bool recording_enabled = true;
+  std::string recording_problem;  ///< what recordingFolderProblem() and start() report
+  std::string recording_failure;
   int parameter_writes = 0, starts = 0, estops = 0, disconnects = 0;
 
  private:

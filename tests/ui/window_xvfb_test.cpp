@@ -74,8 +74,13 @@ TEST(MainWindowUnderXvfb, RunsAMoveOnTheSimulatorAndShowsIt) {
   EXPECT_GT(window.plots()->lastPointCount(), 100) << "the plots drew the motion";
   const PixelStats plots = pixelStats(window.plots()->renderImage());
   EXPECT_GT(plots.distinct_colours, 50);
+  // Closing while the drives are on stops the crane first, with the event loop running
+  // (so the emergency stop still works); the window closes once the loop is idle.
   window.close();
-  EXPECT_FALSE(session.connected());
+  EXPECT_TRUE(session.connected()) << "the close waits for the stop ramp";
+  QTRY_VERIFY_WITH_TIMEOUT(!session.connected(), 3000);
+  EXPECT_FALSE(window.isVisible());
+  EXPECT_EQ(session.status().state, LoopState::kIdle) << "stopped by the ramp, not faulted";
 }
 
 }  // namespace

@@ -33,7 +33,9 @@ class RuntimeLink {
   virtual bool onSimulator() const = 0;
   virtual std::string backendName() const = 0;
 
-  virtual void start() = 0;
+  /// Starts the run. Refused (false, with the reason) when its recording cannot begin
+  /// (an unwritable folder, a full disk) and recording has not been switched off.
+  virtual bool start(std::string* why_not) = 0;
   virtual void stop() = 0;
   virtual void reset() = 0;
   virtual void emergencyStop() = 0;
@@ -51,8 +53,20 @@ class RuntimeLink {
   virtual bool setSimulatorOptions(const SimulatorOptions& options, std::string* error) = 0;
   /// Where runs are recorded (a folder), for the UI to show.
   virtual std::string recordingFolder() const = 0;
-  /// The file the current (or last) run is recorded to; empty if none.
+  /// Records from the next run on into `folder` (created if missing); false with the reason
+  /// if no file can be written there.
+  virtual bool setRecordingFolder(const std::string& folder, std::string* error) = 0;
+  /// Empty if a recording can be written in the folder now, else the reason.
+  virtual std::string recordingFolderProblem() const = 0;
+  /// Every run is recorded unless the operator chose to run without recording.
+  virtual void setRecordingEnabled(bool on) = 0;
+  virtual bool recordingEnabled() const = 0;
+  /// The file the current run is recorded to; empty if none.
   virtual std::string currentRecording() const = 0;
+  /// Non-empty once a recording stopped on a write error: what failed and how many rows
+  /// the file kept. Stays until acknowledged.
+  virtual std::string recordingFailure() const = 0;
+  virtual void acknowledgeRecordingFailure() = 0;
 };
 
 }  // namespace cranelab::ui

@@ -1,5 +1,6 @@
 #include "tuning/tuning_panel.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <QCheckBox>
@@ -45,6 +46,11 @@ Vec2* gainField(SlidingGains& g, int row) {
 }
 }  // namespace
 
+TuningPanel::Range TuningPanel::gainRange(int gain, int axis) {
+  const GainRow& row = kGainRows[std::clamp(gain, 0, 4)];
+  return {0.0, axis ? row.max_theta : row.max_x};
+}
+
 TuningPanel::TuningPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   auto* top = new QFormLayout;
@@ -61,8 +67,8 @@ TuningPanel::TuningPanel(QWidget* parent) : QWidget(parent) {
     emitChanged();
   });
   top->addRow(tr("Controller"), controller_);
-  epsilon_ = new GainKnob(
-      {"ε", "", 0.0, 5.0, 0.05, 3, tr("boundary layer of sat(s, ε), eq. 26; 0 = sign")});
+  epsilon_ = new GainKnob({"ε", "", epsilonRange().min, epsilonRange().max, 0.05, 3,
+                           tr("boundary layer of sat(s, ε), eq. 26; 0 = sign")});
   connect(epsilon_, &GainKnob::valueChanged, this, [this] { emitChanged(); });
   top->addRow(tr("Boundary layer"), epsilon_);
   reaching_free_ = new QCheckBox(tr("Reaching-free start (s(0) = 0)"));
@@ -90,8 +96,8 @@ QWidget* TuningPanel::buildGainGrid() {
     for (int axis = 0; axis < 2; ++axis) {
       KnobSpec spec{QString::fromUtf8(row.name) + (axis ? " θ" : " x"),
                     QString::fromUtf8(axis ? row.unit_theta : row.unit_x),
-                    0.0,
-                    axis ? row.max_theta : row.max_x,
+                    gainRange(r, axis).min,
+                    gainRange(r, axis).max,
                     r == 4 ? 0.0001 : 0.01,
                     4,
                     QString::fromUtf8(row.help)};
@@ -108,13 +114,13 @@ QWidget* TuningPanel::buildSetpoints() {
   auto* box = new QGroupBox(tr("Set-points"));
   auto* row = new QHBoxLayout(box);
   x_d_ = new QDoubleSpinBox;
-  x_d_->setRange(0.0, 1.0);
+  x_d_->setRange(xTargetRange().min, xTargetRange().max);
   x_d_->setDecimals(3);
   x_d_->setSingleStep(0.01);
   x_d_->setSuffix(" m");
   x_d_->setToolTip(tr("Trolley target x_d in metres (the safety limits still apply)"));
   theta_d_ = new QDoubleSpinBox;
-  theta_d_->setRange(-180.0, 180.0);
+  theta_d_->setRange(thetaTargetRange().min / kDeg, thetaTargetRange().max / kDeg);
   theta_d_->setDecimals(1);
   theta_d_->setSuffix(" °");
   theta_d_->setToolTip(tr("Jib target θ_d in degrees"));

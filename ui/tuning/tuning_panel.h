@@ -4,6 +4,7 @@
 // shipped "known good" sets). Each controller keeps its own gain set, so switching
 // SMC <-> ISMC never hands one controller the other's K (they differ by two orders).
 #include <array>
+#include <cmath>
 #include <functional>
 
 #include <QWidget>
@@ -41,6 +42,16 @@ class TuningPanel : public QWidget {
   void setPresetIo(PresetIo io) { preset_io_ = std::move(io); }
   void setPresetFolder(const QString& folder) { preset_folder_ = folder; }
   StabilityIndicator* stabilityIndicator() const { return indicator_; }
+
+  /// The knobs' ranges: values outside them are not applied (e.g. restored settings).
+  struct Range {
+    double min, max;
+    bool contains(double v) const { return v >= min && v <= max; }  ///< false for NaN
+  };
+  static Range gainRange(int gain, int axis);  ///< gain: lambda1, lambda2, lambda3, alpha, K
+  static Range epsilonRange() { return {0.0, 5.0}; }
+  static Range xTargetRange() { return {0.0, 1.0}; }         ///< m
+  static Range thetaTargetRange() { return {-M_PI, M_PI}; }  ///< rad
 
   // For tests and keyboard users: the widgets themselves.
   GainKnob* knob(int gain, int axis) const { return knobs_[gain][axis]; }
