@@ -9,7 +9,8 @@ cd "$(dirname "$0")"
 
 PACKAGES=(cmake g++ make ccache pkg-config libeigen3-dev
   qt6-base-dev qt6-charts-dev qt6-serialport-dev libqt6opengl6-dev libopenscenegraph-dev
-  libgtest-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri imagemagick socat)
+  libgtest-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri imagemagick socat
+  librsvg2-bin help2man dpkg-dev file desktop-file-utils appstream debootstrap)
 JOBS=$(nproc)
 
 as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }

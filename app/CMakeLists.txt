@@ -11,6 +11,7 @@ add_library(cranelab_app STATIC
   config/json_file.cpp
   config/gains_json.cpp
   config/parameters_json.cpp
+  config/resource_paths.cpp
   gui/drawing_ab_benchmark.cpp
   gui/gui_app.cpp
   output/atomic_file.cpp

@@ -44,6 +44,14 @@ double threadCpuSeconds() {
   return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
+/// A warning whose text is shown as typed: texts that come from a device or the OS (a
+/// firmware name, a path) must not be read as HTML.
+void warnPlain(QWidget* parent, const QString& title, const QString& text) {
+  QMessageBox box(QMessageBox::Warning, title, text, QMessageBox::Ok, parent);
+  box.setTextFormat(Qt::PlainText);
+  box.exec();
+}
+
 QDockWidget* dock(const QString& title, const QString& name, QWidget* content, QMainWindow* w) {
   auto* d = new QDockWidget(title, w);
   d->setObjectName(name);  // QSettings restores dock positions by object name
@@ -98,6 +106,7 @@ void MainWindow::buildCentre() {
   fault_banner_->setObjectName("faultBanner");
   fault_banner_->setStyleSheet("background:#b00000; color:white; font-weight:bold; padding:6px;");
   fault_banner_->setWordWrap(true);
+  fault_banner_->setTextFormat(Qt::PlainText);  // details may quote a device
   fault_banner_->hide();
   layout->addWidget(fault_banner_);
   recording_banner_ = new RecordingBanner;
@@ -201,7 +210,7 @@ void MainWindow::wireSignals() {
     if (link_.status().state == LoopState::kIdle) startRun();
   });
   connect(tuning_, &TuningPanel::presetError, this,
-          [this](const QString& m) { QMessageBox::warning(this, tr("Preset"), m); });
+          [this](const QString& m) { warnPlain(this, tr("Preset"), m); });
   connect(run_, &RunControls::startRequested, this, &MainWindow::startRun);
   connect(run_, &RunControls::stopRequested, this, [this] { link_.stop(); });
   connect(run_, &RunControls::resetRequested, this, [this] {
@@ -238,7 +247,7 @@ void MainWindow::connectSimulator() {
   if (link_.connectSimulator(simulator_->options(), &error))
     simulator_applied_ = simulator_->options();
   else
-    QMessageBox::warning(this, tr("Simulator"), QString::fromStdString(error));
+    warnPlain(this, tr("Simulator"), QString::fromStdString(error));
   link_.setParameters(tuning_->parameters());
   if (view3d_)
     view3d_->setTarget(tuning_->parameters().setpoint[0], tuning_->parameters().setpoint[1]);
@@ -247,14 +256,14 @@ void MainWindow::connectSimulator() {
 void MainWindow::connectSerial(const QString& path) {
   std::string error;
   if (path.isEmpty()) {
-    QMessageBox::warning(this, tr("Serial port"),
+    warnPlain(this, tr("Serial port"),
                          tr("Type or choose a serial port first (e.g. /dev/ttyACM0)."));
     return;
   }
   plots_->clear();
   move_ = MoveTracker{};
   if (!link_.connectSerial(path.toStdString(), &error)) {
-    QMessageBox::warning(
+    warnPlain(
         this, tr("Serial port"),
         tr("Could not connect to %1:\n%2").arg(path, QString::fromStdString(error)));
     return;

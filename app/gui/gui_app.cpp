@@ -14,6 +14,7 @@
 #include "cli/argument_parser.h"
 #include "config/gains_json.h"
 #include "config/json_file.h"
+#include "config/resource_paths.h"
 #include "gui/drawing_ab_benchmark.h"
 #include "main_window.h"
 #include "output/atomic_file.h"
@@ -158,6 +159,9 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
   options.with_3d_view = !o.no_3d;
   options.frame_interval_ms = o.frame_ms;
   ui::MainWindow window(session, presetIo(), options);
+  // Load…/Save… of presets open in the shipped gain sets (build tree or /usr/share/cranelab).
+  if (const std::string gains = config::shippedFile("gains"); !gains.empty())
+    window.tuningPanel()->setPresetFolder(QString::fromStdString(gains));
   window.show();
 
   if (o.move_after_s >= 0)

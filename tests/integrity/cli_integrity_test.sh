@@ -137,6 +137,8 @@ for sig in HUP QUIT TERM INT; do
   pid=$!
   sleep 1.5
   kill -"$sig" "$pid"
+  for _ in $(seq 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+  kill -9 "$pid" 2>/dev/null  # still running 10 s after the signal: a failure below
   wait "$pid"
   status=$?
   [ "$status" = 130 ] && grep -q "interrupted by SIG$sig" "$work/err" && ok ||
@@ -182,6 +184,8 @@ expect 2 "--screenshot: cannot write '$work/missing/s.png': No such file or dire
 pid=$!
 sleep 2.5
 kill -TERM "$pid"
+for _ in $(seq 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+kill -9 "$pid" 2>/dev/null
 wait "$pid"
 status=$?
 [ "$status" = 130 ] && grep -q "SIGTERM" "$work/err" && ok || bad "GUI on SIGTERM: exit $status, $(cat "$work/err")"

@@ -52,6 +52,7 @@ ConnectionPanel::ConnectionPanel(QWidget* parent) : QWidget(parent) {
   buttons->addWidget(connect_);
   buttons->addWidget(disconnect_);
   backend_ = new QLabel(tr("not connected"));
+  backend_->setTextFormat(Qt::PlainText);  // a serial path is shown as typed
   counters_ = new QLabel;
   timing_ = new QLabel;
   counters_->setToolTip(tr("Sensor frames received / lost / repeated / corrupted (serial link)"));

@@ -16,6 +16,7 @@ RecordingBanner::RecordingBanner(QWidget* parent) : QWidget(parent) {
   row->setContentsMargins(6, 4, 6, 4);
   message_ = new QLabel;
   message_->setWordWrap(true);
+  message_->setTextFormat(Qt::PlainText);  // a path is shown as it is, never as HTML
   message_->setTextInteractionFlags(Qt::TextSelectableByMouse);  // paths can be copied
   choose_folder_ = new QPushButton(tr("Choose folder…"));
   without_recording_ = new QPushButton(tr("Run without recording"));
