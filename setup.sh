@@ -3,14 +3,17 @@
 # builds, then either starts the program or runs the whole test suite.
 #   ./setup.sh run [cranelab arguments...]   install, build, start cranelab
 #   ./setup.sh test                          install, build, run every test (ctest),
-#                                            then the core tests under ASan/UBSan
+#                                            then the core tests under ASan/UBSan, the
+#                                            runtime and Qt-free HAL tests under TSan, and
+#                                            48 s of fuzzing (docs/testing.md)
 set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(cmake g++ make ccache pkg-config libeigen3-dev
   qt6-base-dev qt6-charts-dev qt6-serialport-dev libqt6opengl6-dev libopenscenegraph-dev
   libgtest-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri imagemagick socat
-  librsvg2-bin help2man dpkg-dev file desktop-file-utils appstream debootstrap)
+  librsvg2-bin help2man dpkg-dev file desktop-file-utils appstream debootstrap
+  clang libclang-rt-14-dev)
 JOBS=$(nproc)
 
 as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
@@ -54,6 +57,10 @@ case "${1:-}" in
     build build-asan -DCRANELAB_CORE_ONLY=ON -DCRANELAB_SANITIZE=ON -DCRANELAB_BENCHMARKS=OFF
     ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
       ctest --test-dir build-asan --output-on-failure -j "$JOBS"
+    # The runtime tests and the Qt-free HAL tests under ThreadSanitizer (build-tsan/).
+    JOBS=$JOBS bash tests/tsan/run_tsan.sh
+    # The frame decoder and the JSON loaders under libFuzzer, 48 s in all (build-fuzz/).
+    JOBS=$JOBS bash tests/fuzz/run_fuzz.sh
     ;;
   *)
     echo "usage: ./setup.sh run [cranelab arguments...] | ./setup.sh test" >&2

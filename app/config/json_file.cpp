@@ -1,5 +1,6 @@
 #include "config/json_file.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -56,7 +57,9 @@ QByteArray readSmallRegularFile(const std::string& path, const std::string& what
     if (!file.open(fd, QIODevice::ReadOnly))
       problem = "cannot read (" + file.errorString().toStdString() + ")";
     else
-      bytes = file.read(kMaxInputFileBytes + 1);  // bounded even if the file grows meanwhile
+      // Bounded even if the file grows meanwhile (or reports no size, as /proc files do);
+      // not the whole cap, which would allocate 16 MiB for every small file.
+      bytes = file.read(std::min<qint64>(kMaxInputFileBytes + 1, st.st_size + 4096));
     if (bytes.size() > kMaxInputFileBytes) problem = "too large: grew past 16 MiB while read";
   }
   ::close(fd);
