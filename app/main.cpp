@@ -1,5 +1,7 @@
 // cranelab: the single executable. With no arguments it opens the operator GUI on the
 // built-in simulator; subcommands run headless (simulate, run, params).
+#include <cerrno>
+#include <cstring>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -23,5 +25,12 @@ int main(int argc, char** argv) {
     if (!args.empty() && args[0] == "gui") args.erase(args.begin());
     return cranelab::gui::runGui(argc > 0 ? 1 : 0, argv, args);
   }
-  return cranelab::cli::dispatch(args, std::cout, std::cerr);
+  const int status = cranelab::cli::dispatch(args, std::cout, std::cerr);
+  // `cranelab params > /dev/full`: a lost stdout is a failed write like any other.
+  std::cout.flush();
+  if (!std::cout) {
+    std::cerr << "cranelab: cannot write to standard output: " << std::strerror(errno) << "\n";
+    return status != 0 ? status : 2;
+  }
+  return status;
 }

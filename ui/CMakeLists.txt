@@ -1,5 +1,5 @@
 # The operator GUI (Qt Widgets). Sub-libraries own their folders.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets Charts SerialPort)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets Charts SerialPort Svg)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/view3d/CMakeLists.txt)
   add_subdirectory(view3d)  # cranelab_ui_view3d: the OpenSceneGraph crane view
@@ -14,10 +14,17 @@ add_library(cranelab_ui STATIC
   panels/recording_banner.cpp
   panels/run_controls.cpp
   panels/simulator_panel.cpp
+  plots/history_decimator.cpp
+  plots/history_level.cpp
+  plots/line_pieces.cpp
   plots/live_plot_panel.cpp
   plots/min_max_decimator.cpp
+  plots/nice_ticks.cpp
   plots/pixel_simplifier.cpp
+  plots/plot_export.cpp
+  plots/plot_view_state.cpp
   plots/qt_charts_time_plot.cpp
+  plots/shortcut_priority.cpp
   plots/signal_history.cpp
   plots/time_plot.h
   session/move_tracker.cpp
@@ -29,5 +36,5 @@ add_library(cranelab_ui STATIC
 target_include_directories(cranelab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cranelab_ui
   PUBLIC cranelab_runtime Qt6::Widgets
-  PRIVATE cranelab_ui_view3d Qt6::Charts Qt6::SerialPort)
+  PRIVATE cranelab_ui_view3d Qt6::Charts Qt6::SerialPort Qt6::Svg)
 target_compile_definitions(cranelab_ui PRIVATE CRANELAB_VERSION="${PROJECT_VERSION}")

@@ -1,10 +1,12 @@
 #include "main_window.h"
 
+#include <algorithm>
 #include <ctime>
 
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDesktopServices>
+#include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QLabel>
@@ -12,6 +14,7 @@
 #include <QMessageBox>
 #include <QPainter>
 #include <QPushButton>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QShortcut>
@@ -56,7 +59,9 @@ QDockWidget* dock(const QString& title, const QString& name, QWidget* content, Q
   auto* d = new QDockWidget(title, w);
   d->setObjectName(name);  // QSettings restores dock positions by object name
   d->setWidget(content);
-  d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  // Closable: on a small screen a panel can be put away (View → Panels brings it back).
+  d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                 QDockWidget::DockWidgetClosable);
   return d;
 }
 }  // namespace
@@ -73,10 +78,10 @@ MainWindow::MainWindow(RuntimeLink& link, PresetIo presets, const MainWindowOpti
   installShortcuts();
   wireSignals();
   wireRecording();
-  resize(1500, 950);
+  fitToScreen();
   if (options_.restore_settings) restoreSettings();
-  link_.setParameters(tuning_->parameters());
-  if (options_.connect_simulator && !connection_->serialSelected()) connectSimulator();
+  link_.setParameters(tuning_->appliedParameters());
+  connectAtStart();
   checkRecordingFolder();
   if (!settings_problems_.isEmpty())
     statusBar()->showMessage(tr("Settings: %1").arg(settings_problems_.join(" | ")), 30000);
@@ -113,13 +118,14 @@ void MainWindow::buildCentre() {
   layout->addWidget(recording_banner_);
   auto* split = new QSplitter(Qt::Horizontal);
   split->setObjectName("centreSplitter");
+  centre_split_ = split;
   if (options_.with_3d_view) {
     view3d_ = new CraneView3D;
     // One clock for the whole window: the 3D view repaints on the frame timer together
     // with the plots, so each frame composes the GL window once (with software GL the
     // composition of the whole window is what costs).
     view3d_->setFrameRate(0);
-    view3d_->setMinimumSize(420, 360);
+    view3d_->setMinimumSize(240, 200);  // small enough for a 1366×768 laptop
     view3d_->setToolTip(tr("Drag: orbit; right-drag: zoom; middle-drag: pan; Ctrl+R: reset view"));
     split->addWidget(view3d_);
   } else {
@@ -146,9 +152,9 @@ void MainWindow::buildDocks() {
   auto* scroll = new QScrollArea;
   scroll->setWidget(tuning_);
   scroll->setWidgetResizable(true);
-  scroll->setMinimumWidth(470);
-  addDockWidget(Qt::RightDockWidgetArea,
-                dock(tr("Controller and gains"), "tuningDock", scroll, this));
+  scroll->setMinimumWidth(300);
+  tuning_dock_ = dock(tr("Controller and gains"), "tuningDock", scroll, this);
+  addDockWidget(Qt::RightDockWidgetArea, tuning_dock_);
 
   auto* left = new QWidget;
   auto* column = new QVBoxLayout(left);
@@ -159,7 +165,15 @@ void MainWindow::buildDocks() {
   column->addWidget(metrics_);
   column->addWidget(simulator_);
   column->addStretch(1);
-  addDockWidget(Qt::LeftDockWidgetArea, dock(tr("Crane"), "craneDock", left, this));
+  auto* left_scroll = new QScrollArea;  // scrolls instead of pushing the window off a laptop screen
+  left_scroll->setWidget(left);
+  left_scroll->setWidgetResizable(true);
+  left_scroll->setFrameShape(QFrame::NoFrame);
+  // The dock keeps the width of its widest state: a shorter status text on Disconnect must
+  // not narrow it and make the buttons jump.
+  left_scroll->setMinimumWidth(left->sizeHint().width() + 12);
+  crane_dock_ = dock(tr("Crane"), "craneDock", left_scroll, this);
+  addDockWidget(Qt::LeftDockWidgetArea, crane_dock_);
 
   status_label_ = new QLabel;
   recording_label_ = new QLabel;
@@ -169,11 +183,8 @@ void MainWindow::buildDocks() {
 
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
-  file->addAction(tr("Export plots as PNG…"), QKeySequence(Qt::CTRL | Qt::Key_E), this,
-                  [this] { exportPlots(); });
-  file->addAction(tr("Open recordings folder"), this, [this] {
-    QDesktopServices::openUrl(QUrl::fromLocalFile(QString::fromStdString(link_.recordingFolder())));
-  });
+  plots_->addExportActions(file);  // PNG… (Ctrl+E, 1×–4×), SVG…, visible window as CSV…
+  file->addAction(tr("Open recordings folder"), this, &MainWindow::openRecordingFolder);
   file->addAction(tr("Recording folder…"), this, &MainWindow::chooseRecordingFolder);
   record_runs_ = file->addAction(tr("Record runs"));
   record_runs_->setCheckable(true);
@@ -182,13 +193,14 @@ void MainWindow::buildMenus() {
   file->addSeparator();
   file->addAction(tr("Quit"), QKeySequence::Quit, this, &QWidget::close);
   QMenu* view = menuBar()->addMenu(tr("&View"));
+  QMenu* panels = view->addMenu(tr("Panels"));
+  panels->addAction(crane_dock_->toggleViewAction());
+  panels->addAction(tuning_dock_->toggleViewAction());
   view->addAction(tr("Reset 3D view"), QKeySequence(Qt::CTRL | Qt::Key_R), this, [this] {
     if (view3d_) view3d_->resetView();
   });
-  view->addAction(tr("Pause plots"), QKeySequence(Qt::CTRL | Qt::Key_P), this,
-                  [this] { plots_->setPaused(!plots_->paused()); });
-  view->addAction(tr("Auto-range plots"), QKeySequence(Qt::CTRL | Qt::Key_A), plots_,
-                  &LivePlotPanel::autoRange);
+  view->addAction(plots_->pauseAction());      // Ctrl+P, in step with the Pause box
+  view->addAction(plots_->autoRangeAction());  // Ctrl+A, even from a focused number box
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("About CraneLab"), this, &MainWindow::showAbout);
 }
@@ -209,6 +221,8 @@ void MainWindow::wireSignals() {
     if (view3d_) view3d_->setTarget(p.setpoint[0], p.setpoint[1]);
     if (link_.status().state == LoopState::kIdle) startRun();
   });
+  connect(tuning_, &TuningPanel::presetMessage, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 8000); });
   connect(tuning_, &TuningPanel::presetError, this,
           [this](const QString& m) { warnPlain(this, tr("Preset"), m); });
   connect(run_, &RunControls::startRequested, this, &MainWindow::startRun);
@@ -217,21 +231,64 @@ void MainWindow::wireSignals() {
     link_.reset();
     fault_banner_->hide();
     shown_fault_ = FaultCode::kNone;
+    statusBar()->clearMessage();  // "latched until Reset" is no longer true
   });
   connect(run_, &RunControls::emergencyStopRequested, this, &MainWindow::emergencyStop);
   connect(connection_, &ConnectionPanel::connectSimulatorRequested, this,
           &MainWindow::connectSimulator);
   connect(connection_, &ConnectionPanel::connectSerialRequested, this, &MainWindow::connectSerial);
-  connect(connection_, &ConnectionPanel::disconnectRequested, this, [this] { link_.disconnect(); });
-  connect(simulator_, &SimulatorPanel::pushRequested, this,
-          [this](Coord axis, double delta) { link_.pushPayload(axis, delta); });
+  connect(connection_, &ConnectionPanel::disconnectRequested, this, [this] {
+    link_.disconnect();
+    if (view3d_) view3d_->setStale(true);  // nothing is measured any more
+  });
+  connect(simulator_, &SimulatorPanel::pushRequested, this, [this](Coord axis, double delta) {
+    link_.pushPayload(axis, delta);
+    move_.notePush();  // the move's metrics stop at the push (section 10 of gui.md)
+  });
   connect(simulator_, &SimulatorPanel::optionsChanged, this, &MainWindow::applySimulatorOptions);
+  connect(simulator_, &SimulatorPanel::resetCraneRequested, this, [this] {
+    std::string error;
+    if (!link_.resetSimulatedCrane(&error)) {
+      statusBar()->showMessage(tr("Crane not reset: %1").arg(QString::fromStdString(error)), 8000);
+      return;
+    }
+    plots_->clear();  // a new connection: the loop's clock starts at 0 again
+    move_ = MoveTracker{};
+    link_.setParameters(tuning_->appliedParameters());
+    statusBar()->showMessage(tr("Simulated crane reset to rest"), 5000);
+  });
+}
+
+void MainWindow::connectAtStart() {
+  using Start = MainWindowOptions::StartBackend;
+  if (options_.start_backend == Start::kSerial) {
+    // A lab PC started straight onto its rig: `cranelab gui --backend serial:/dev/ttyACM0`.
+    connection_->setSerialSelected(true);
+    connection_->setSerialPath(options_.serial_port);
+    connectSerial(options_.serial_port);
+    return;
+  }
+  if (options_.start_backend == Start::kSimulator) connection_->setSerialSelected(false);
+  if (options_.connect_simulator && !connection_->serialSelected()) connectSimulator();
+}
+
+void MainWindow::fitToScreen() {
+  const QScreen* s = screen() ? screen() : QGuiApplication::primaryScreen();
+  const QSize available = s ? s->availableGeometry().size() : QSize(1500, 950);
+  const QSize preferred(1500, 950);
+  resize(preferred.boundedTo(available));
+  if (available.width() >= 1600) return;
+  // A laptop screen: the two docks share the right side as tabs, which leaves the 3D view
+  // and the plots the width they need; the run toolbar (E-stop first) stays on top.
+  tabifyDockWidget(tuning_dock_, crane_dock_);
+  tuning_dock_->raise();
 }
 
 void MainWindow::applySimulatorOptions(const SimulatorOptions& options) {
   std::string error;
   if (!link_.onSimulator() || link_.setSimulatorOptions(options, &error)) {
     simulator_applied_ = options;  // off the simulator: used at the next connect
+    if (view3d_ && link_.onSimulator()) view3d_->setPayloadMassScale(options.payload_mass_scale);
     return;
   }
   // Refused (a run is going on): the switches must keep showing what the plant runs with.
@@ -244,36 +301,49 @@ void MainWindow::connectSimulator() {
   plots_->clear();  // a new connection restarts the loop's clock at 0
   move_ = MoveTracker{};
   std::string error;
-  if (link_.connectSimulator(simulator_->options(), &error))
+  tuning_->setOnRealHardware(false);
+  const bool connected = link_.connectSimulator(simulator_->options(), &error);
+  if (connected)
     simulator_applied_ = simulator_->options();
   else
     warnPlain(this, tr("Simulator"), QString::fromStdString(error));
-  link_.setParameters(tuning_->parameters());
+  if (view3d_) {
+    view3d_->setStale(!connected);
+    if (connected) view3d_->setPayloadMassScale(simulator_applied_.payload_mass_scale);
+  }
+  link_.setParameters(tuning_->appliedParameters());
   if (view3d_)
-    view3d_->setTarget(tuning_->parameters().setpoint[0], tuning_->parameters().setpoint[1]);
+    view3d_->setTarget(tuning_->appliedParameters().setpoint[0],
+                       tuning_->appliedParameters().setpoint[1]);
 }
 
 void MainWindow::connectSerial(const QString& path) {
   std::string error;
   if (path.isEmpty()) {
     warnPlain(this, tr("Serial port"),
-                         tr("Type or choose a serial port first (e.g. /dev/ttyACM0)."));
+              tr("Type or choose a serial port first (e.g. /dev/ttyACM0)."));
     return;
   }
   plots_->clear();
   move_ = MoveTracker{};
-  if (!link_.connectSerial(path.toStdString(), &error)) {
-    warnPlain(
-        this, tr("Serial port"),
-        tr("Could not connect to %1:\n%2").arg(path, QString::fromStdString(error)));
+  tuning_->setOnRealHardware(true);  // a red set is held back before it can reach the crane
+  const bool connected = link_.connectSerial(path.toStdString(), &error);
+  if (!connected) tuning_->setOnRealHardware(false);
+  if (view3d_) {
+    view3d_->setStale(!connected);
+    view3d_->setPayloadMassScale(1.0);  // the real payload: its mass is not known here
+  }
+  if (!connected) {
+    warnPlain(this, tr("Serial port"),
+              tr("Could not connect to %1:\n%2").arg(path, QString::fromStdString(error)));
     return;
   }
-  link_.setParameters(tuning_->parameters());
+  link_.setParameters(tuning_->appliedParameters());
 }
 
 void MainWindow::startRun() {
-  if (!move_.active()) move_.beginMove(tuning_->parameters().setpoint);
-  link_.setParameters(tuning_->parameters());
+  if (!move_.active()) move_.beginMove(tuning_->appliedParameters().setpoint);
+  link_.setParameters(tuning_->appliedParameters());
   std::string why_not;
   if (link_.start(&why_not)) return;
   const QString why = QString::fromStdString(why_not);
@@ -313,6 +383,15 @@ void MainWindow::checkRecordingFolder() {
     recording_banner_->hide();
 }
 
+void MainWindow::openRecordingFolder() {
+  const QString folder = QString::fromStdString(link_.recordingFolder());
+  QDir().mkpath(folder);
+  if (QDesktopServices::openUrl(QUrl::fromLocalFile(folder))) return;
+  // No file manager (a bare lab PC, a remote session): say so, with the path to copy.
+  statusBar()->showMessage(tr("No file manager could open the recordings folder: %1").arg(folder),
+                           20000);
+}
+
 void MainWindow::chooseRecordingFolder() {
   const QString folder = QFileDialog::getExistingDirectory(
       this, tr("Recording folder"), QString::fromStdString(link_.recordingFolder()));
@@ -328,9 +407,12 @@ void MainWindow::chooseRecordingFolder() {
 }
 
 void MainWindow::showRecordingState() {
-  const std::string failure = link_.recordingFailure();
-  if (!failure.empty() && !recording_banner_->showingFailure())
-    recording_banner_->showRecordingFailed(QString::fromStdString(failure));
+  // A new failure replaces the text even while an earlier one is still shown.
+  const QString failure = QString::fromStdString(link_.recordingFailure());
+  if (!failure.isEmpty() && (!recording_banner_->showingFailure() || failure != shown_failure_)) {
+    recording_banner_->showRecordingFailed(failure);
+    shown_failure_ = failure;
+  }
   const QString rec = QString::fromStdString(link_.currentRecording());
   if (!link_.recordingEnabled()) {
     recording_label_->setText(tr("NOT RECORDING (switched off)"));
@@ -352,12 +434,21 @@ void MainWindow::onFrame() {
   if (!drained_.empty()) {
     plots_->appendSamples(drained_);
     move_.add(drained_);
-    if (view3d_) view3d_->setCraneState(drained_.back().q, drained_.back().t_s);
+    if (view3d_) showPoseIn3d();
   }
   if (drawing_paused_) return;
   plots_->refresh();
   if (view3d_) view3d_->update();
   measureFrameRate();
+}
+
+void MainWindow::showPoseIn3d() {
+  // Only a measured pose is drawn; after a lost link the crane freezes at its last one and
+  // is drawn as stale, instead of spinning on extrapolated velocities.
+  const auto fresh = std::find_if(drained_.rbegin(), drained_.rend(),
+                                  [](const TelemetrySample& s) { return s.fresh; });
+  if (fresh != drained_.rend()) view3d_->setCraneState(fresh->q, fresh->t_s);
+  view3d_->setStale(!drained_.back().fresh);
 }
 
 void MainWindow::resetAverages() {
@@ -395,9 +486,11 @@ void MainWindow::onStatusTick() {
   const bool connected = link_.connected();
   const LoopStatus s = link_.status();
   run_->showState(connected, s.state);
+  run_->showHeld(connected ? s.travel_inhibited : 0);
   connection_->showStatus(connected, QString::fromStdString(link_.backendName()), s,
                           link_.counters());
   simulator_->setEnabled(connected && link_.onSimulator());
+  simulator_->setRunning(s.state == LoopState::kRunning || s.state == LoopState::kStopping);
   showFaultOnce(s);
   if (move_.hasData() && (s.state == LoopState::kRunning || last_state_ == LoopState::kRunning))
     metrics_->showMetrics(move_.metrics(), move_.elapsed());
@@ -448,8 +541,8 @@ void MainWindow::exportPlots(const QString& given) {
     path =
         QFileDialog::getSaveFileName(this, tr("Export plots"), "cranelab-plots.png", "PNG (*.png)");
   if (path.isEmpty()) return;
-  if (!plots_->renderImage().save(path, "PNG"))
-    QMessageBox::warning(this, tr("Export plots"), tr("Could not write %1").arg(path));
+  if (const QString error = plots_->exportPng(path, 1.0); !error.isEmpty())
+    warnPlain(this, tr("Export plots"), error);
 }
 
 void MainWindow::showAbout() {
@@ -464,36 +557,42 @@ void MainWindow::showAbout() {
 bool MainWindow::deferCloseUntilStopped() {
   const LoopState s = link_.status().state;
   const bool driving = link_.connected() && (s == LoopState::kRunning || s == LoopState::kStopping);
-  if (!driving) return false;
-  if (!close_pending_) {
-    close_pending_ = true;
-    link_.stop();  // the ramp to zero; Esc/Space still trigger the emergency stop meanwhile
-    statusBar()->showMessage(tr("Stopping the crane before closing…"));
-    close_clock_.start();
-    auto* poll = new QTimer(this);
-    connect(poll, &QTimer::timeout, this, [this, poll] {
-      const LoopState now = link_.status().state;
-      // Bounded: after 2 s the close goes on and disconnect() switches the drives off.
-      const bool still = now == LoopState::kRunning || now == LoopState::kStopping;
-      if (still && close_clock_.elapsed() < 2000) return;
-      poll->stop();
-      close();
-    });
-    poll->start(20);
-  }
+  if (!driving || (close_clock_.isValid() && close_clock_.elapsed() >= kCloseRampBoundMs))
+    return false;
+  if (close_pending_) return true;  // a second close (✕ twice, two signals): keep waiting
+  close_pending_ = true;
+  link_.stop();  // the ramp to zero; Esc/Space still trigger the emergency stop meanwhile
+  statusBar()->showMessage(tr("Stopping the crane before closing…"));
+  close_clock_.start();
+  close_poll_ = new QTimer(this);
+  connect(close_poll_, &QTimer::timeout, this, [this] {
+    const LoopState now = link_.status().state;
+    const bool still = now == LoopState::kRunning || now == LoopState::kStopping;
+    // Bounded: after the bound the close goes on and the drives are switched off at once.
+    if (still && close_clock_.elapsed() < kCloseRampBoundMs) return;
+    close_poll_->stop();
+    close();
+  });
+  close_poll_->start(20);
   return true;
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
-  if (!close_pending_ && deferCloseUntilStopped()) {
+  if (deferCloseUntilStopped()) {
     e->ignore();
     return;
   }
+  if (close_poll_) close_poll_->stop();
   frame_timer_->stop();
   status_timer_->stop();
-  link_.disconnect();  // the loop is idle (or timed out): drives off, recording completed
+  // The loop is idle; after the bound it may still ramp: then the drives go off at once.
+  if (close_clock_.isValid() && close_clock_.elapsed() >= kCloseRampBoundMs) link_.emergencyStop();
+  link_.disconnect();  // drives off, recording completed
   // Saved only now, with the drives off: a slow disk cannot hold the crane in motion.
-  if (options_.restore_settings && settings_usable_) saveSettings();
+  if (options_.restore_settings && settings_usable_ && !settings_saved_) {
+    saveSettings();
+    settings_saved_ = true;
+  }
   e->accept();
 }
 
@@ -507,7 +606,9 @@ void MainWindow::restoreSettings() {
   QSettings s;
   restoreGeometry(s.value("window/geometry").toByteArray());
   restoreState(s.value("window/state").toByteArray());
-  plots_->setWindowSeconds(s.value("plots/window_s", 30.0).toDouble());
+  centre_split_->restoreState(s.value("window/centre_splitter").toByteArray());
+  plots_->setWindowSeconds(
+      readSetting(s, "plots/window_s", 30.0, {2.0, 120.0}, &settings_problems_));
   connection_->setSerialSelected(s.value("connection/serial", false).toBool());
   connection_->setSerialPath(s.value("connection/path").toString());
   simulator_->setOptions(loadSimulatorOptions(s, &settings_problems_));
@@ -522,6 +623,7 @@ void MainWindow::saveSettings() const {
   QSettings s;
   s.setValue("window/geometry", saveGeometry());
   s.setValue("window/state", saveState());
+  s.setValue("window/centre_splitter", centre_split_->saveState());
   s.setValue("plots/window_s", plots_->windowSeconds());
   s.setValue("connection/serial", connection_->serialSelected());
   s.setValue("connection/path", connection_->serialPath());

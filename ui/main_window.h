@@ -12,6 +12,8 @@
 #include "tuning/tuning_panel.h"
 
 class QAction;
+class QDockWidget;
+class QSplitter;
 class QLabel;
 class QTimer;
 
@@ -29,6 +31,10 @@ struct MainWindowOptions {
   bool with_3d_view = true;       ///< false where no GL is available (offscreen tests)
   bool connect_simulator = true;  ///< connect to the built-in simulator at start-up
   bool restore_settings = true;   ///< QSettings: layout, last gains, connection
+  /// `cranelab gui --backend`: what to connect to at start, over what the settings say.
+  enum class StartBackend { kAsLastTime, kSimulator, kSerial };
+  StartBackend start_backend = StartBackend::kAsLastTime;
+  QString serial_port;  ///< with kSerial
   int frame_interval_ms =
       24;  ///< drain + redraw timer (~40 Hz: >= 30 fps and < 60 % of a core with software GL)
 };
@@ -81,6 +87,12 @@ class MainWindow : public QMainWindow {
   void buildCentre();
   void buildDocks();
   void buildMenus();
+  /// 1500×950, or the screen's available size where that is smaller; below 1600 px wide
+  /// the docks are tabbed on the right.
+  void fitToScreen();
+  /// Connects as `start_backend` says; by default the simulator unless the serial port was
+  /// selected when the window was last closed.
+  void connectAtStart();
   void installShortcuts();
   void wireSignals();
   void restoreSettings();
@@ -88,6 +100,7 @@ class MainWindow : public QMainWindow {
   void wireRecording();
   void checkRecordingFolder();
   void chooseRecordingFolder();
+  void openRecordingFolder();
   void showRecordingState();
   /// Closing while the drives are on: stop (ramp) first with the event loop running, so the
   /// emergency stop keeps working; close for real once the loop is idle.
@@ -96,6 +109,7 @@ class MainWindow : public QMainWindow {
   void applySimulatorOptions(const SimulatorOptions& options);
   void connectSerial(const QString& path);
   void onFrame();
+  void showPoseIn3d();
   void onStatusTick();
   void showFaultOnce(const LoopStatus& s);
   void measureFrameRate();
@@ -114,11 +128,19 @@ class MainWindow : public QMainWindow {
   QLabel* status_label_ = nullptr;
   QLabel* recording_label_ = nullptr;
   RecordingBanner* recording_banner_ = nullptr;
+  QDockWidget* crane_dock_ = nullptr;
+  QSplitter* centre_split_ = nullptr;
+  QDockWidget* tuning_dock_ = nullptr;
   QAction* record_runs_ = nullptr;
   QStringList settings_problems_;
   bool settings_usable_ = true;  ///< false: the settings file was refused; never saved over
   bool close_pending_ = false;
+  bool settings_saved_ = false;
+  QString shown_failure_;  ///< the recording failure the banner shows
   QElapsedTimer close_clock_;
+  QTimer* close_poll_ = nullptr;
+  /// How long a close waits for the stop ramp (0.5 s) before it switches the drives off.
+  static constexpr int kCloseRampBoundMs = 2000;
   QTimer* frame_timer_ = nullptr;
   QTimer* status_timer_ = nullptr;
   std::vector<TelemetrySample> drained_;

@@ -63,6 +63,11 @@ SlidingGains readGains(const QSettings& s, ControllerType t, QStringList* reject
 }
 }  // namespace
 
+double readSetting(const QSettings& s, const QString& key, double fallback,
+                   const TuningPanel::Range& range, QStringList* rejected) {
+  return readNumber(s, key, fallback, range, rejected);
+}
+
 QString settingsFilePath() {
   // QSettings' native format for the user scope on Linux: $XDG_CONFIG_HOME/ORG/APP.conf.
   // Computed, not asked of a QSettings object: constructing one reads the file.

@@ -21,6 +21,11 @@ QString settingsFilePath();
 /// Empty if `path` may be read and replaced (or does not exist yet), else the reason.
 QString settingsFileProblem(const QString& path);
 
+/// The number at `key` if it lies in `range`, else `fallback` and a line in `rejected`
+/// (nothing for a missing key).
+double readSetting(const QSettings& s, const QString& key, double fallback,
+                   const TuningPanel::Range& range, QStringList* rejected);
+
 void saveTuning(QSettings* s, const TuningPanel& panel);
 /// Fills `p` from the settings and gives the panel both controllers' gains. Returns one
 /// line per value that was not used ("tuning/epsilon = 1e+308: outside [0, 5]").

@@ -41,15 +41,9 @@ RunOptions parseRunOptions(const std::vector<std::string>& args) {
   ArgumentParser ap("run");
   ap.option("--backend", "sim|serial:PATH", "the simulator or a serial device (default sim)",
             [&](const std::string& f, const std::string& v) {
-              if (v.rfind("serial:", 0) == 0 && v.size() > 7) {
-                o.backend = "serial";
-                o.serial_path = v.substr(7);
-              } else if (v == "sim") {
-                o.backend = "sim";
-              } else {
-                throw UsageError{
-                    f + " expects sim or serial:PATH (e.g. serial:/dev/ttyACM0), got '" + v + "'"};
-              }
+              const BackendUri uri = parseBackend(f, v);
+              o.backend = uri.serial ? "serial" : "sim";
+              o.serial_path = uri.serial_path;
             });
   ap.option("--controller", "smc|ismc", "controller (default ismc)",
             [&](const std::string& f, const std::string& v) {
@@ -160,17 +154,16 @@ int report(const RunOptions& o, const app::RuntimeSession& session, LoopState en
   if (!o.record_path.empty() && recording_failure.empty())
     out << "recorded: " << o.record_path << " (" << session.recorder().samplesWritten()
         << " rows)\n";
+  // A failed recording is said even when the run also faulted: both are lost data.
+  if (!recording_failure.empty())
+    err << "cranelab run: recording failed: " << recording_failure << "\n";
   if (end_state == LoopState::kFault || end_state == LoopState::kEstopped) {
     err << "cranelab run: fault: " << faultMessage(at_end.fault)
         << (at_end.fault_detail[0] ? std::string(": ") + at_end.fault_detail : std::string())
         << "\n";
     return kExitFault;
   }
-  if (!recording_failure.empty()) {
-    err << "cranelab run: recording failed: " << recording_failure
-        << "; the run was stopped (drives ramped to zero)\n";
-    return kExitRecordingFailed;
-  }
+  if (!recording_failure.empty()) return kExitRecordingFailed;
   if (const int signal = app::pendingStopSignal(); signal != 0) {
     err << "cranelab run: interrupted by " << app::stopSignalName(signal)
         << ": drives ramped to zero" << (o.record_path.empty() ? "" : ", recording completed")
@@ -193,6 +186,9 @@ int runRealTime(const std::vector<std::string>& args, std::ostream& out, std::os
     err << "cranelab run: --gains: " << e.message << "\n";
     return 2;
   }
+  // From here on a stop signal never kills the program outright: before the drives are on it
+  // ends the run at the next check, after that with the stop ramp.
+  app::catchStopSignals();
   int argc = 1;
   char name[] = "cranelab";
   char* argv[] = {name, nullptr};
@@ -209,6 +205,7 @@ int runRealTime(const std::vector<std::string>& args, std::ostream& out, std::os
     // Before anything moves: a recording that cannot be written refuses the run.
     for (const std::string& p : {o.record_path, recording::RunRecorder::sidePath(o.record_path)}) {
       if (const std::string problem = output::RowFile::probe(p); !problem.empty()) {
+        app::releaseStopSignals();
         err << "cranelab run: --record: " << problem << "\n";
         return 2;
       }
@@ -221,6 +218,7 @@ int runRealTime(const std::vector<std::string>& args, std::ostream& out, std::os
   const bool ok = o.backend == "sim" ? session.connectSimulator({}, &error)
                                      : session.connectSerial(o.serial_path, &error);
   if (!ok) {
+    app::releaseStopSignals();
     err << "cranelab run: cannot connect to "
         << (o.backend == "sim" ? "the simulator" : o.serial_path) << ": " << error << "\n";
     return kExitFault;
@@ -237,12 +235,17 @@ int runRealTime(const std::vector<std::string>& args, std::ostream& out, std::os
     session.drainTelemetry(&discard);
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  app::catchStopSignals();
+  if (const int signal = app::pendingStopSignal(); signal != 0) {
+    session.disconnect();
+    err << "cranelab run: interrupted by " << app::stopSignalName(signal)
+        << " before the start: the drives were never on\n";
+    return kExitInterrupted;
+  }
   std::string why_not;
   if (!session.start(&why_not)) {
     session.disconnect();
     app::releaseStopSignals();
-    err << "cranelab run: --record: " << why_not << "\n";
+    err << "cranelab run: " << (o.record_path.empty() ? "" : "--record: ") << why_not << "\n";
     return 2;
   }
   TelemetrySample last;

@@ -16,6 +16,7 @@
 #include "output/report_json.h"
 #include "output/row_file.h"
 #include "output/trajectory_csv.h"
+#include "signals/stop_signals.h"
 
 namespace cranelab::cli {
 namespace {
@@ -179,10 +180,25 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
   }
   std::vector<Sample> samples;  // grows as the run goes (the step budget bounds it)
   ClosedLoopSimulation sim(opt.sim);
-  const SimulationOutcome outcome = sim.run([&](const Sample& s) {
-    samples.push_back(s);
-    if (csv) csv->write(s);
-  });
+  // Ctrl-C (or SIGTERM, SIGHUP, SIGQUIT) ends the run at the next sample: the temporary
+  // CSV is removed, no metrics are written, exit 130.
+  struct Interrupted {};
+  app::catchStopSignals();
+  SimulationOutcome outcome;
+  try {
+    outcome = sim.run([&](const Sample& s) {
+      if ((samples.size() & 1023) == 0 && app::pendingStopSignal() != 0) throw Interrupted{};
+      samples.push_back(s);
+      if (csv) csv->write(s);
+    });
+  } catch (const Interrupted&) {
+    csv.reset();  // abandons FILE.csv.partial
+    app::releaseStopSignals();
+    err << "cranelab simulate: interrupted by " << app::stopSignalName(app::pendingStopSignal())
+        << ": nothing written\n";
+    return app::kExitInterrupted;
+  }
+  app::releaseStopSignals();
   bool write_failed = false;
   if (csv && !csv->close()) {
     err << "cranelab simulate: --out: " << csv->error() << " (no file written)\n";

@@ -29,13 +29,19 @@ Vec2* member(SlidingGains& g, int i) {
   Vec2* fields[] = {&g.lambda1, &g.lambda2, &g.lambda3, &g.alpha, &g.K};
   return fields[i];
 }
-}  // namespace
 
-SlidingGains gainsFromJson(const QJsonObject& o, const std::string& where) {
-  rejectUnknownKeys(o, {"lambda1", "lambda2", "lambda3", "alpha", "K", "comment"}, where);
+SlidingGains readGains(const QJsonObject& o, const std::string& where) {
   SlidingGains g;
   for (int i = 0; i < 5; ++i) *member(g, i) = pairAt(o, kKeys[i], where);
   return g;
+}
+
+const QStringList kKnownKeys{"lambda1", "lambda2",    "lambda3", "alpha",
+                             "K",       "controller", "epsilon", "comment"};
+}  // namespace
+
+SlidingGains gainsFromJson(const QJsonObject& o, const std::string& where) {
+  return gainsFileFromJson(o, where).gains;
 }
 
 QJsonObject gainsToJson(const SlidingGains& g) {
@@ -46,12 +52,45 @@ QJsonObject gainsToJson(const SlidingGains& g) {
   return o;
 }
 
+GainsFile gainsFileFromJson(const QJsonObject& o, const std::string& where) {
+  rejectUnknownKeys(o, kKnownKeys, where);
+  GainsFile f;
+  f.gains = readGains(o, where);
+  if (const QJsonValue v = o.value("controller"); !v.isUndefined()) {
+    ControllerType type;
+    if (!v.isString() || !parseControllerType(v.toString().toStdString(), &type))
+      throw ConfigError{where + ": field 'controller' must be \"smc\" or \"ismc\""};
+    f.controller = type;
+  }
+  if (o.contains("epsilon")) {
+    const double eps = requireNumber(o, "epsilon", where);
+    if (eps < 0.0) throw ConfigError{where + ": field 'epsilon' must be a number >= 0"};
+    f.epsilon = eps;
+  }
+  return f;
+}
+
+QJsonObject gainsFileToJson(const GainsFile& f) {
+  QJsonObject o = gainsToJson(f.gains);
+  if (f.controller) o["controller"] = QString::fromUtf8(controllerTypeName(*f.controller).data());
+  if (f.epsilon) o["epsilon"] = *f.epsilon;
+  return o;
+}
+
 SlidingGains loadGains(const std::string& path) {
-  return gainsFromJson(readJsonObject(path), path);
+  return loadGainsFile(path).gains;
 }
 
 void saveGains(const std::string& path, const SlidingGains& g) {
   writeJsonObject(path, gainsToJson(g));
+}
+
+GainsFile loadGainsFile(const std::string& path) {
+  return gainsFileFromJson(readJsonObject(path), path);
+}
+
+void saveGainsFile(const std::string& path, const GainsFile& f) {
+  writeJsonObject(path, gainsFileToJson(f));
 }
 
 }  // namespace cranelab::config

@@ -37,8 +37,15 @@ std::string jsonTypeName(const QJsonValue& v) {
 
 QByteArray readSmallRegularFile(const std::string& path, const std::string& what) {
   if (path.empty()) throw ConfigError{"empty file name (expected the path of " + what + ")"};
-  // O_NONBLOCK: opening a FIFO with no writer must not hang; it is refused below.
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  // stat() first: opening a serial device (DTR resets many boards) or a FIFO is itself an
+  // action. O_NONBLOCK and O_NOCTTY guard the race between stat() and open().
+  struct stat before {};
+  if (::stat(path.c_str(), &before) == 0 && !S_ISREG(before.st_mode))
+    throw ConfigError{path + (S_ISDIR(before.st_mode)
+                                  ? std::string(": is a folder, not a file")
+                                  : std::string(": not a regular file (a device, FIFO or socket "
+                                                "is not read)"))};
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
   if (fd < 0) throw ConfigError{path + ": cannot open (" + std::strerror(errno) + ")"};
   struct stat st {};
   std::string problem;
@@ -60,6 +67,8 @@ QByteArray readSmallRegularFile(const std::string& path, const std::string& what
       // Bounded even if the file grows meanwhile (or reports no size, as /proc files do);
       // not the whole cap, which would allocate 16 MiB for every small file.
       bytes = file.read(std::min<qint64>(kMaxInputFileBytes + 1, st.st_size + 4096));
+    if (file.error() != QFileDevice::NoError)
+      problem = "cannot read (" + file.errorString().toStdString() + ")";
     if (bytes.size() > kMaxInputFileBytes) problem = "too large: grew past 16 MiB while read";
   }
   ::close(fd);

@@ -39,22 +39,27 @@ struct GuiOptions {
   int loop_priority = 50;
   int frame_ms = 24;
   double ab_blocks_s = 0;  ///< from --stats-after on, alternate drawing / not (benchmark)
+  cli::BackendUri backend;
+  bool backend_given = false;
 };
 
 ui::PresetIo presetIo() {
   ui::PresetIo io;
-  io.load = [](const QString& path, SlidingGains* out, QString* error) {
+  io.load = [](const QString& path, ui::Preset* out, QString* error) {
     try {
-      *out = config::loadGains(path.toStdString());
+      const config::GainsFile f = config::loadGainsFile(path.toStdString());
+      static_cast<SlidingGains&>(*out) = f.gains;
+      out->controller = f.controller;
+      out->epsilon = f.epsilon;
       return true;
     } catch (const config::ConfigError& e) {
       *error = QString::fromStdString(e.message);
       return false;
     }
   };
-  io.save = [](const QString& path, const SlidingGains& g, QString* error) {
+  io.save = [](const QString& path, const ui::Preset& p, QString* error) {
     try {
-      config::saveGains(path.toStdString(), g);
+      config::saveGainsFile(path.toStdString(), {p, p.controller, p.epsilon});
       return true;
     } catch (const config::ConfigError& e) {
       *error = QString::fromStdString(e.message);
@@ -118,6 +123,12 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
             [&](const std::string& f, const std::string& v) {
               o.ab_blocks_s = cli::parseNumber(f, v, 1, 600, "seconds in [1, 600]");
             });
+  ap.option("--backend", "sim|serial:PATH",
+            "start connected to the simulator or a serial device (default: as last time)",
+            [&](const std::string& f, const std::string& v) {
+              o.backend = cli::parseBackend(f, v);
+              o.backend_given = true;
+            });
   ap.flag("--no-3d", "no 3D view (remote desktops without OpenGL; benchmarks)",
           [&] { o.no_3d = true; });
   ap.flag("--help", "show this help", [&] { throw cli::UsageError{ap.usage()}; });
@@ -146,6 +157,7 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
   // software GL (llvmpipe) 4x MSAA costs ~40 ms a frame (25 fps) against ~13 ms (60 fps).
   ui::CraneView3D::installDefaultSurfaceFormat(0);
   QApplication app(argc, argv);
+  app::catchStopSignals();  // from here on a stop signal closes the window the normal way
   QApplication::setOrganizationName("CraneLab");
   QApplication::setApplicationName("CraneLab");
   QApplication::setApplicationVersion(CRANELAB_VERSION);
@@ -158,6 +170,11 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
   options.restore_settings = !o.no_settings;
   options.with_3d_view = !o.no_3d;
   options.frame_interval_ms = o.frame_ms;
+  if (o.backend_given) {
+    options.start_backend = o.backend.serial ? ui::MainWindowOptions::StartBackend::kSerial
+                                             : ui::MainWindowOptions::StartBackend::kSimulator;
+    options.serial_port = QString::fromStdString(o.backend.serial_path);
+  }
   ui::MainWindow window(session, presetIo(), options);
   // Load…/Save… of presets open in the shipped gain sets (build tree or /usr/share/cranelab).
   if (const std::string gains = config::shippedFile("gains"); !gains.empty())
@@ -193,8 +210,8 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
     });
   }
   // A stop signal closes the window the normal way: drives ramped to zero, recording
-  // completed, settings saved; the exit status says "interrupted".
-  app::catchStopSignals();
+  // completed, settings saved; the exit status says "interrupted". One that came while the
+  // window was being built is in the pipe already and is handled at the first event.
   QSocketNotifier stop_signal(app::stopSignalFd(), QSocketNotifier::Read);
   QObject::connect(&stop_signal, &QSocketNotifier::activated, &window, [&] {
     char drain[16];
@@ -202,7 +219,9 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
     }
     std::cerr << "cranelab gui: " << app::stopSignalName(app::pendingStopSignal())
               << ": closing (drives ramped to zero, recording completed)\n";
-    window.close();
+    // A dialog's own event loop would hold the close back: close it first.
+    if (QWidget* modal = QApplication::activeModalWidget()) modal->close();
+    QTimer::singleShot(0, &window, [&window] { window.close(); });
   });
   const int status = app.exec();
   app::releaseStopSignals();

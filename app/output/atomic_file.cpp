@@ -2,6 +2,8 @@
 
 #include <atomic>
 #include <cerrno>
+#include <climits>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -49,12 +51,20 @@ void writeFileAtomically(const std::string& path, std::string_view bytes) {
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
     throw WriteError{"cannot write '" + path + "': not a regular file"};
-  // O_EXCL with a name of this process's own: created with the usual 0666 & ~umask.
+  // A symbolic link is followed: its target is replaced, the link stays.
+  char resolved[PATH_MAX];
+  if (::lstat(path.c_str(), &st) == 0 && S_ISLNK(st.st_mode) && ::realpath(path.c_str(), resolved))
+    return writeFileAtomically(resolved, bytes);
+  // A short name of this process's own in the same folder (a long target name still fits),
+  // O_EXCL, created 0666 & ~umask; an existing file keeps its permission bits.
   static std::atomic<unsigned> counter{0};
-  const std::string temp =
-      path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter.fetch_add(1));
+  const std::string temp = folderOf(path) + "/.#cl-" + std::to_string(::getpid()) + "-" +
+                           std::to_string(counter.fetch_add(1));
+  struct stat old {};
+  const bool replacing = ::stat(path.c_str(), &old) == 0;
   const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) throw WriteError{writeFailure(path, errno)};  // the name the user gave
+  if (replacing) ::fchmod(fd, old.st_mode & 07777);
   const bool ok = writeAll(fd, bytes) && ::fsync(fd) == 0;
   const int write_errno = errno;
   const bool closed = ::close(fd) == 0;

@@ -42,10 +42,14 @@ RowFile::~RowFile() {
 
 void RowFile::fail(int errnum) {
   // Cut a partly written batch back to its last whole row: shrinking needs no free space.
-  while (::ftruncate(fd_, static_cast<off_t>(bytes_)) != 0 && errno == EINTR) {
+  int cut = -1;
+  while ((cut = ::ftruncate(fd_, static_cast<off_t>(bytes_))) != 0 && errno == EINTR) {
   }
   ::lseek(fd_, static_cast<off_t>(bytes_), SEEK_SET);
   error_ = writeFailure(path_, errnum);
+  struct stat st {};
+  if (cut != 0 || ::fstat(fd_, &st) != 0 || st.st_size != static_cast<off_t>(bytes_))
+    error_ += " (and it could not be cut back: the file may end in a partial row)";
 }
 
 bool RowFile::append(std::string_view rows, std::uint64_t count) {
@@ -101,11 +105,28 @@ void RowFile::abandon() {
 std::string RowFile::probe(const std::string& path) {
   if (path.empty()) return "cannot write '': empty file name";
   if (const int e = notARegularFile(path)) return failure(path, e);
-  const bool existed = ::access(path.c_str(), F_OK) == 0;
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0666);  // no O_TRUNC
-  if (fd < 0) return failure(path, errno);
+  struct stat st {};
+  const bool existed = ::lstat(path.c_str(), &st) == 0;  // a dangling link counts as there
+  if (existed) {
+    // An existing file: may it be opened for writing (no O_TRUNC: nothing changes)?
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd < 0) return failure(path, errno);
+    ::close(fd);
+  }
+  // The folder must take a new file too: the file itself (if new) and the temporaries of
+  // atomic replacement are created there.
+  const auto slash = path.rfind('/');
+  const std::string folder = slash == std::string::npos ? std::string(".")
+                             : slash == 0               ? "/"
+                                                        : path.substr(0, slash);
+  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::string test = folder + "/.#cl-probe-" + std::to_string(::getpid());
+  const int fd = ::open(test.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) return failure(existed ? folder : path, errno);
   ::close(fd);
-  if (!existed) ::unlink(path.c_str());
+  ::unlink(test.c_str());
+  // NAME_MAX is 255: ".partial" (simulate --out) must still fit behind the name.
+  if (name.size() > 247) return failure(path, ENAMETOOLONG);
   return {};
 }
 

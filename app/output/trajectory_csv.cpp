@@ -32,7 +32,7 @@ const char* faultColumn(FaultCode code) {
 std::string TrajectoryCsv::header(Columns columns) {
   std::string h =
       "t,x,theta,alpha,beta,x_dot,theta_dot,alpha_dot,beta_dot,F_x,F_theta,U_x,U_theta,s_1,s_2";
-  if (columns == Columns::kRealTime) h += ",loop_period_us,fault";
+  if (columns == Columns::kRealTime) h += ",loop_period_us,fault,fresh";
   return h;
 }
 
@@ -78,8 +78,8 @@ void TrajectoryCsv::write(const TelemetrySample& s) {
   appendCommon(s.t_s, CraneState{s.q, s.qd}, s.force, s.duty, s.surface);
   // The fault column holds a stable code name, so a recording reads without the source.
   char tail[64];
-  const int n =
-      std::snprintf(tail, sizeof tail, ",%.1f,%s", s.loop_period_us, faultColumn(s.fault));
+  const int n = std::snprintf(tail, sizeof tail, ",%.1f,%s,%d", s.loop_period_us,
+                              faultColumn(s.fault), s.fresh ? 1 : 0);
   buffer_.append(tail, static_cast<std::size_t>(std::clamp(n, 0, int(sizeof tail) - 1)));
   endRow();
 }

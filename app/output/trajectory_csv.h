@@ -2,7 +2,8 @@
 // Trajectory CSV files, one row per loop step, SI units and radians:
 //   t,x,theta,alpha,beta,x_dot,theta_dot,alpha_dot,beta_dot,F_x,F_theta,U_x,U_theta,s_1,s_2
 // `cranelab simulate` writes these columns; recordings of the real-time loop (GUI and
-// `cranelab run`) add loop_period_us,fault. Row k holds the state at t_k and what is
+// `cranelab run`) add loop_period_us,fault,fresh (fresh: 1 measured, 0 held after a lost
+// link; see TelemetrySample::fresh). Row k holds the state at t_k and what is
 // applied over [t_k, t_k+1). Rows are formatted into a buffer and handed to a RowFile in
 // whole lines, so the file holds whole rows only, even when the disk fills up.
 #include <memory>

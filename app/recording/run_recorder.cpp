@@ -31,8 +31,8 @@ RunRecorder::~RunRecorder() {
 
 void RunRecorder::begin(const std::string& csv_path, const QJsonObject& metadata) {
   finish();
-  // Check both names before anything is changed on disk: a refused recording leaves an
-  // earlier recording of the same name whole.
+  // Check both names (and that their folder takes new files) before anything is changed on
+  // disk, so that a refused recording rarely touches an earlier one of the same name.
   for (const std::string& p : {csv_path, sidePath(csv_path)})
     if (const std::string problem = output::RowFile::probe(p); !problem.empty())
       throw std::runtime_error(problem);
@@ -51,8 +51,15 @@ void RunRecorder::begin(const std::string& csv_path, const QJsonObject& metadata
     csv = std::make_unique<output::TrajectoryCsv>(csv_path,
                                                   output::TrajectoryCsv::Columns::kRealTime);
   } catch (const output::WriteError& e) {
-    ::unlink(sidePath(csv_path).c_str());  // written just now, for this recording only
+    // The side file of this start is withdrawn: no side file without its CSV.
+    ::unlink(sidePath(csv_path).c_str());
     throw std::runtime_error(e.message);
+  }
+  if (csv->failed()) {  // not even the header fits: refuse the run now, not 100 ms into it
+    const std::string problem = csv->error();
+    csv.reset();
+    ::unlink(sidePath(csv_path).c_str());
+    throw std::runtime_error(problem);
   }
   writer_ = std::thread([this, file = csv.release()] { writerLoop(file); });
 }

@@ -1,8 +1,8 @@
 #pragma once
 // Records a run: the telemetry CSV (real-time columns) and a JSON side file with the
 // parameters, gains, backend and software version. Samples are handed over from the
-// draining thread; a writer thread of its own writes them and syncs at least every
-// 100 ms (fdatasync), so a crash or a power loss loses at most the last 100 ms.
+// draining thread; a writer thread of its own writes them about every 100 ms (its wait,
+// then the write and fdatasync), so a crash or a power loss loses about the last 100 ms.
 //
 // What a recording guarantees (docs/runtime.md, "Recordings"):
 // - the CSV holds whole rows only: a write the disk does not take whole is cut back to the

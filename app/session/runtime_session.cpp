@@ -220,8 +220,7 @@ bool RuntimeSession::beginRecording(std::string* error) {
   next_recording_.clear();
   last_recording_ = path;
   idle_samples_since_run_ = 0;
-  recording_failure_.clear();
-  return true;
+  return true;  // an earlier failure stays until the operator acknowledges it
 }
 
 bool RuntimeSession::setRecordingFolder(const std::string& folder, std::string* error) {
@@ -260,6 +259,22 @@ std::string RuntimeSession::currentRecording() const {
 
 void RuntimeSession::pushPayload(Coord axis, double delta_rad_per_s) {
   if (simulator_) simulator_->requestSwingImpulse(axis, delta_rad_per_s);
+}
+
+bool RuntimeSession::resetSimulatedCrane(std::string* error) {
+  if (!simulator_) {
+    if (error) *error = "not connected to the simulator";
+    return false;
+  }
+  const LoopState s = loop_->status().state;
+  if (s == LoopState::kRunning || s == LoopState::kStopping) {
+    if (error) *error = "stop the run first";
+    return false;
+  }
+  const ui::SimulatorOptions options = simulator_options_;
+  disconnect();  // keeps the simulated state as the next start: replaced just below
+  config_.simulator_initial = simulatorStart();
+  return connectSimulator(options, error);
 }
 
 bool RuntimeSession::setSimulatorOptions(const ui::SimulatorOptions& options, std::string* error) {

@@ -26,16 +26,20 @@ inline LoopConfig defaultSessionLoop() {
   return LoopConfig{};
 }
 
+/// Where the built-in simulator starts: x = 0.05 m (inside the default travel limits
+/// 0.02–0.55 m), everything else 0, at rest.
+inline CraneState simulatorStart() {
+  CraneState s;
+  s.q[kX] = 0.05;
+  return s;
+}
+
 struct SessionConfig {
   CraneParameters params;                  ///< simulated crane and the controller's nominal model
   LoopConfig loop = defaultSessionLoop();  ///< period, pacing, estimator, nominal model
   std::string recording_folder;            ///< empty: recording::defaultRecordingFolder()
   bool auto_record = true;
-  CraneState simulator_initial = [] {
-    CraneState s;
-    s.q[kX] = 0.05;  // inside the default travel limits (0.02-0.55 m)
-    return s;
-  }();
+  CraneState simulator_initial = simulatorStart();
   std::string version = "unknown";
 };
 
@@ -66,6 +70,7 @@ class RuntimeSession final : public ui::RuntimeLink {
 
   void pushPayload(Coord axis, double delta_rad_per_s) override;
   bool setSimulatorOptions(const ui::SimulatorOptions& options, std::string* error) override;
+  bool resetSimulatedCrane(std::string* error) override;
   std::string recordingFolder() const override { return folder_; }
   bool setRecordingFolder(const std::string& folder, std::string* error) override;
   std::string recordingFolderProblem() const override;

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstring>
+#include <iterator>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -12,6 +13,8 @@ namespace {
 constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
 std::atomic<int> g_signal{0};
 int g_pipe[2] = {-1, -1};
+struct sigaction g_previous[std::size(kStopSignals)];
+bool g_caught = false;
 
 extern "C" void onStopSignal(int signal) {
   const int saved_errno = errno;
@@ -22,23 +25,31 @@ extern "C" void onStopSignal(int signal) {
   errno = saved_errno;
 }
 
-void setAll(void (*handler)(int)) {
-  struct sigaction action {};
-  action.sa_handler = handler;
-  sigemptyset(&action.sa_mask);
-  action.sa_flags = SA_RESTART;
-  for (int signal : kStopSignals) sigaction(signal, &action, nullptr);
-}
 }  // namespace
 
 void catchStopSignals() {
   if (g_pipe[0] < 0 && ::pipe2(g_pipe, O_NONBLOCK | O_CLOEXEC) != 0) g_pipe[0] = g_pipe[1] = -1;
   g_signal.store(0);
-  setAll(onStopSignal);
+  struct sigaction action {};
+  action.sa_handler = onStopSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;
+  for (std::size_t i = 0; i < std::size(kStopSignals); ++i) {
+    struct sigaction previous {};
+    sigaction(kStopSignals[i], nullptr, &previous);
+    if (!g_caught) g_previous[i] = previous;
+    // `nohup cranelab run ...` ignores SIGHUP on purpose: keep it ignored.
+    if (kStopSignals[i] == SIGHUP && previous.sa_handler == SIG_IGN) continue;
+    sigaction(kStopSignals[i], &action, nullptr);
+  }
+  g_caught = true;
 }
 
 void releaseStopSignals() {
-  setAll(SIG_DFL);
+  if (!g_caught) return;
+  for (std::size_t i = 0; i < std::size(kStopSignals); ++i)
+    sigaction(kStopSignals[i], &g_previous[i], nullptr);
+  g_caught = false;
 }
 
 int pendingStopSignal() {

@@ -10,9 +10,10 @@ namespace cranelab::app {
 /// Exit status of a run ended by one of the stop signals (128 + SIGINT, whichever came).
 constexpr int kExitInterrupted = 130;
 
-/// Installs the handler for all four signals (idempotent).
+/// Installs the handler for all four signals (idempotent). A SIGHUP ignored by the parent
+/// (`nohup`) stays ignored.
 void catchStopSignals();
-/// Restores the default action of the four signals.
+/// Restores the actions the four signals had before catchStopSignals().
 void releaseStopSignals();
 /// The signal that came since catchStopSignals(), or 0.
 int pendingStopSignal();

@@ -85,21 +85,32 @@ void LoopCore::readSensors(double t_s, double dt_s) {
   const HwResult result = hw_.read(t_s, dt_s, &frame_);
   if (!result.ok()) {
     frame_.fresh = false;
+    since_fresh_s_ += dt_s;
     raise(FaultCode::kBackendReadError, result.reason.c_str());
     return;
   }
   if (frame_.fresh) measured_q_ = frame_.q;
+  // The first frame after a gap longer than the timeout restarts the estimator: velocities
+  // from a position jump across the gap would be invented.
+  restart_estimator_ = frame_.fresh && have_position_ && !measured();
+  since_fresh_s_ = frame_.fresh ? 0.0 : since_fresh_s_ + dt_s;
+}
+
+bool LoopCore::measured() const {
+  return have_position_ && since_fresh_s_ <= supervisor_.limits().sensor_timeout_s + 1e-9;
 }
 
 void LoopCore::estimate(double dt_s) {
-  if (frame_.fresh && !have_position_) {
+  if (frame_.fresh && (!have_position_ || restart_estimator_)) {
     estimator_.reset(frame_.q);
     have_position_ = true;
   } else if (frame_.fresh) {
     estimator_.update(frame_.q, dt_s);
-  } else {
-    estimator_.predict(dt_s);
+  } else if (measured()) {
+    estimator_.predict(dt_s);  // bridges single lost frames
   }
+  // Beyond one sensor timeout without a frame the estimate is held, not extrapolated: a lost
+  // link must not show (or drive) motion that nobody measured.
   estimate_ = estimator_.estimate();
   if (velocity_source_ != nullptr) estimate_.qd = velocity_source_->velocities();
 }
@@ -203,6 +214,7 @@ void LoopCore::finishStep(double t_s, const SafetyVerdict& verdict) {
     sample_.surface.setZero();
   }
   sample_.t_s = t_s;
+  sample_.fresh = measured();
   sample_.q = estimate_.q;
   sample_.qd = estimate_.qd;
   sample_.setpoint = setpoint_;

@@ -78,6 +78,8 @@ class LoopCore {
   void finishStep(double t_s, const SafetyVerdict& verdict);
   void deactivateDrives();
   double rampFactor(double t_s) const;
+  /// A fresh frame arrived within the sensor timeout (telemetry's `fresh`).
+  bool measured() const;
   void raise(FaultCode code, const char* detail = "");
 
   HardwareInterface& hw_;
@@ -102,6 +104,8 @@ class LoopCore {
 
   SensorFrame frame_;
   Vec4 measured_q_ = Vec4::Zero();  ///< latest fresh positions (what safety checks)
+  double since_fresh_s_ = 1e9;      ///< loop time since the last fresh frame
+  bool restart_estimator_ = false;  ///< a fresh frame after more than one timeout
   CraneState estimate_;             ///< what the controller uses
   TelemetrySample sample_;
   char fault_detail_[LoopStatus::kDetailSize] = {};

@@ -21,6 +21,10 @@ struct TelemetrySample {
   Vec2 duty = Vec2::Zero();      ///< written PWM duty [U_x, U_theta] after the safety checks
   Vec2 surface = Vec2::Zero();   ///< sliding variables [s_1, s_2]
   float loop_period_us = 0.0f;   ///< wake-up to wake-up of this step
+  /// A measured state: the last fresh sensor frame is at most one sensor timeout old (and
+  /// one has arrived). False: q and qd are held, not measured; plots, the 3D view, metrics
+  /// and recordings must not present them as measured.
+  bool fresh = false;
   FaultCode fault = FaultCode::kNone;
   ControllerType controller = ControllerType::kIsmc;
   LoopState state = LoopState::kIdle;

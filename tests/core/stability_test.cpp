@@ -1,8 +1,12 @@
-// Section 3.3: eq. (35) and the eigenvalues of the linearised surface dynamics.
+// Section 3.3: eq. (35) and the eigenvalues of the linearised surface dynamics; the whole
+// closed loop inside the boundary layer, and whether the sampled loop can hold the layer
+// (docs/control.md).
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 
+#include "control/reduced_dynamics.h"
 #include "control/stability.h"
 
 namespace cranelab {
@@ -80,6 +84,149 @@ TEST(Stability, NumericLinearisationMatchesThePapersEntries) {
   EXPECT_NEAR(A(6, 2), -k.alpha[0], 1e-6);
   EXPECT_NEAR(A(6, 4), -k.lambda2[0], 1e-6);
   EXPECT_NEAR(A(6, 6), -k.lambda1[0], 1e-6);
+}
+
+ControllerConfig shipped(ControllerType type, double epsilon) {
+  ControllerConfig c;
+  c.type = type;
+  c.gains = defaultGains(type);
+  c.epsilon = epsilon;
+  return c;
+}
+
+bool containsEigenvalue(const std::complex<double>* e, int n, std::complex<double> v, double tol) {
+  for (int i = 0; i < n; ++i)
+    if (std::abs(e[i] - v) <= tol * std::max(1.0, std::abs(v))) return true;
+  return false;
+}
+
+// Item 3 of issue 9: inside the layer sat(s, eps) = s/eps, so the closed loop is linear in
+// s; with the plant equal to the nominal model (no friction) it is exactly the motion on
+// the surface plus the reaching s' = -(K/eps) s of each axis.
+TEST(ClosedLoop, IsTheSurfaceDynamicsPlusTheReachingInsideTheLayer) {
+  CraneParameters p;
+  p.viscous_x_Ns_per_m = p.viscous_theta_Nms_per_rad = 0.0;
+  p.viscous_alpha_Nms_per_rad = p.viscous_beta_Nms_per_rad = 0.0;
+  const auto model = makePlantModel(ModelKind::kPaper, p);
+  for (ControllerType type : {ControllerType::kSmc, ControllerType::kIsmc}) {
+    const ControllerConfig c = shipped(type, 0.5);
+    const LoopReport r = analyseLoop(*model, c, Vec2(0.3, 2.356));
+    ASSERT_TRUE(r.closed.applicable);
+    EXPECT_EQ(r.closed.dimension, type == ControllerType::kIsmc ? 10 : 8);
+    for (int i = 0; i < r.surface.dimension; ++i)
+      EXPECT_TRUE(containsEigenvalue(r.closed.eigenvalues.data(), r.closed.dimension,
+                                     r.surface.eigenvalues[i], 1e-4))
+          << "surface eigenvalue " << r.surface.eigenvalues[i] << " missing";
+    for (int axis = 0; axis < 2; ++axis)
+      EXPECT_TRUE(containsEigenvalue(r.closed.eigenvalues.data(), r.closed.dimension,
+                                     -c.gains.K[axis] / c.epsilon, 1e-4))
+          << "reaching eigenvalue -K/eps of axis " << axis << " missing";
+    EXPECT_EQ(r.stable(), r.closed.hurwitz);
+  }
+}
+
+TEST(ClosedLoop, DoesNotApplyToTheSignFunction) {
+  const auto model = makePlantModel(ModelKind::kPaper, CraneParameters{});
+  const LoopReport r = analyseLoop(*model, shipped(ControllerType::kIsmc, 0.0), Vec2(0.3, 2.356));
+  EXPECT_FALSE(r.closed.applicable);
+  EXPECT_FALSE(r.layer.applicable);
+  EXPECT_EQ(r.stable(), r.surface.hurwitz);  // the verdict falls back to the surface
+  // ISMC's K is small: the sign function chatters by a few N, within the drives.
+  EXPECT_TRUE(r.layer.holds);
+  // SMC's K through A^-1 is beyond both drives: chattering at full duty.
+  const LoopReport smc = analyseLoop(*model, shipped(ControllerType::kSmc, 0.0), Vec2(0.5, 0));
+  EXPECT_FALSE(smc.layer.axis[1].count_ok);
+  EXPECT_TRUE(smc.warning());
+}
+
+TEST(ClosedLoop, ASingularLawIsUnstableNotAnalysed) {
+  const CraneParameters p;
+  const auto model = makePlantModel(ModelKind::kPaper, p);
+  ControllerConfig c = shipped(ControllerType::kIsmc, 2.0);
+  // alpha_x = m33 / m31 makes the decoupling matrix singular at zero swing.
+  c.gains.alpha[0] =
+      (p.payload_inertia_kgm2 + p.cable_length_m * p.cable_length_m * p.payload_mass_kg) /
+      (p.cable_length_m * p.payload_mass_kg);
+  const LoopReport r = analyseLoop(*model, c, Vec2(0.3, 0));
+  EXPECT_EQ(r.law_status, ControlStatus::kSingularDecoupling);
+  EXPECT_FALSE(r.stable());
+  EXPECT_TRUE(r.warning());
+}
+
+// The issue's run: SMC, eps = 0.05, x_d 0.5 m, theta_d -45 deg chattered, swung up and hit
+// the 30 deg swing fault while the old indicator said "STABLE". The continuous loop is
+// indeed stable; the sampled loop is not, and one beta count saturates the jib drive.
+TEST(LayerHold, WarnsForTheIssuesNarrowSmcLayer) {
+  const auto model = makePlantModel(ModelKind::kPaper, CraneParameters{});
+  const LoopReport r =
+      analyseLoop(*model, shipped(ControllerType::kSmc, 0.05), Vec2(0.5, -M_PI / 4));
+  EXPECT_TRUE(r.closed.hurwitz);  // what the continuous linearisation alone would say
+  EXPECT_FALSE(r.layer.holds);
+  EXPECT_TRUE(r.warning());
+  EXPECT_FALSE(r.layer.sampled_stable);
+  EXPECT_GT(r.layer.growth_rate_per_s, 0.3);  // +0.59 1/s
+  const AxisLayerCheck& jib = r.layer.axis[1];
+  EXPECT_NEAR(jib.gain_per_s, 204.0, 1e-9);  // K/eps = 10.2 / 0.05
+  EXPECT_LT(jib.gain_margin, 1.05);          // at the limit of oscillation (~1.0)
+  EXPECT_FALSE(jib.margin_ok);
+  EXPECT_FALSE(jib.count_ok);
+  EXPECT_EQ(jib.count_encoder, kBeta);
+  EXPECT_GT(jib.count_force, 6.0 * jib.drive_limit);  // ~214 N m against ~31 N m
+  EXPECT_GT(jib.count_min_epsilon, 0.4);              // ~0.49 rad/s
+}
+
+TEST(LayerHold, ShippedSetsHoldTheLayerAtTheirEpsilons) {
+  const auto model = makePlantModel(ModelKind::kPaper, CraneParameters{});
+  for (ControllerType type : {ControllerType::kSmc, ControllerType::kIsmc})
+    for (double eps : {2.0, 0.5})
+      for (const Vec2& target : {Vec2(0.3, 3 * M_PI / 4), Vec2(0.5, -M_PI / 4)}) {
+        const LoopReport r = analyseLoop(*model, shipped(type, eps), target);
+        SCOPED_TRACE(std::string(controllerTypeName(type)) + " eps " + std::to_string(eps) +
+                     " x_d " + std::to_string(target[0]));
+        EXPECT_TRUE(r.closed.hurwitz) << "max Re " << r.closed.max_real_part;
+        EXPECT_TRUE(r.layer.sampled_stable) << "rho " << r.layer.spectral_radius;
+        for (const AxisLayerCheck& a : r.layer.axis) {
+          EXPECT_GE(a.gain_margin, kRequiredGainMargin);
+          EXPECT_LE(a.count_force, a.drive_limit);
+        }
+        EXPECT_TRUE(r.layer.holds);
+        EXPECT_FALSE(r.warning());
+      }
+}
+
+TEST(LayerHold, ExactVelocitiesGiveTheFirstOrderBound) {
+  SampledLoopSpec exact;
+  exact.estimator_bandwidth_hz.setZero();
+  // s_{n+1} = (1 - k T) s_n is stable for k T < 2.
+  EXPECT_NEAR(reachingCriticalGain(exact, {0, 0.5, 0.0, 0.0}), 2.0 / exact.period_s, 1e-3);
+  // The estimator's lag lowers the bound by an order of magnitude.
+  EXPECT_LT(reachingCriticalGain(SampledLoopSpec{}, {1, 0.8, 0.0, 0.0}), 0.2 / exact.period_s);
+}
+
+// The reaching bound is a reduced model: check it against the full linearised sampled loop
+// (18 states), where the jib's reaching loop starts to oscillate.
+TEST(LayerHold, CriticalGainMatchesTheOnsetInTheFullSampledLoop) {
+  const auto model = makePlantModel(ModelKind::kPaper, CraneParameters{});
+  ControllerConfig c = shipped(ControllerType::kIsmc, 0.05);
+  const Vec2 target(0.3, 0.0);
+  const double k_crit = analyseLoop(*model, c, target).layer.axis[1].critical_gain_per_s;
+  c.gains.K[1] = 0.9 * k_crit * c.epsilon;
+  EXPECT_LT(analyseLoop(*model, c, target).layer.spectral_radius, 1.0);
+  c.gains.K[1] = 1.1 * k_crit * c.epsilon;
+  EXPECT_GT(analyseLoop(*model, c, target).layer.spectral_radius, 1.0);
+}
+
+TEST(Stability, Eq35IsAlsoWrittenInReadableSymbols) {
+  const auto model = makePlantModel(ModelKind::kPaper, CraneParameters{});
+  const StabilityReport r =
+      analyseStability(*model, defaultGains(ControllerType::kIsmc), ControllerType::kIsmc, 0.3);
+  for (const ConditionCheck& c : r.conditions) {
+    const std::string s = c.symbols;
+    EXPECT_EQ(s.find('^'), std::string::npos) << s;
+    EXPECT_NE(s.find("²"), std::string::npos) << s;
+    EXPECT_NE(s.find("m₂"), std::string::npos) << s;
+  }
+  EXPECT_EQ(std::string(r.conditions[2].symbols), "L²·m₂ + J₂ > αx·L·m₂");
 }
 
 }  // namespace

@@ -77,6 +77,23 @@ print(f"fault {rows[fault]['fault']} {dt*1000:.1f} ms after the last change of p
 sys.exit(0 if dt <= 0.050 and zero else 1)
 PY
 echo $?)
+# Nothing after the pull is recorded as measured beyond one sensor timeout (20 ms): a row
+# more than 20 ms after the fault (the moment the link was found gone) is marked fresh=0 and
+# holds the position instead of extrapolating the velocities. (`cranelab run` ends the
+# recording at the fault, so usually no such row exists; the GUI records 1 s more.)
+check "disconnect: no row past one sensor timeout is recorded as measured" $(python3 - "$work/pulled.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+fault = next(i for i, r in enumerate(rows) if r['fault'] != 'none')
+t_fault = float(rows[fault]['t'])
+late = [r for r in rows[fault:] if float(r['t']) > t_fault + 0.020 + 1e-9]
+remeasured = [r['t'] for r in late if r['fresh'] != '0']
+held = len({(r['x'], r['theta'], r['alpha'], r['beta']) for r in late}) <= 1
+print(f"{len(rows) - fault} rows from the fault on, {len(late)} past 20 ms: "
+      f"{len(remeasured)} marked measured, positions held: {held}", file=sys.stderr)
+sys.exit(0 if all(r['fresh'] in ('0', '1') for r in rows) and not remeasured and held else 1)
+PY
+echo $?)
 
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]

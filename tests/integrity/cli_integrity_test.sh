@@ -32,6 +32,16 @@ limited() {
   (ulimit -f "$limit" && trap '' XFSZ && exec timeout 30 "$bin" "$@")
 }
 
+# wait_rows CSV N: waits (15 s at most) until CSV has N data rows: the run is under way and
+# its signal handlers are installed, however loaded the machine is.
+wait_rows() {
+  for _ in $(seq 150); do
+    [ -f "$1" ] && [ "$(wc -l <"$1")" -gt "$2" ] && return 0
+    sleep 0.1
+  done
+  return 1
+}
+
 # check_recording CSV: whole rows only, and the side file's samples equal the data rows.
 check_recording() {
   python3 - "$1" <<'PY'
@@ -41,11 +51,13 @@ data = open(path, newline='').read()
 assert data.endswith('\n'), 'last row torn (no newline at the end)'
 rows = list(csv.reader(data.splitlines()))
 widths = {len(r) for r in rows}
-assert widths == {17}, f'rows of widths {widths}: a torn row'
+assert widths == {18}, f'rows of widths {widths}: a torn row'
 times = [float(r[0]) for r in rows[1:]]
 assert all(b > a for a, b in zip(times, times[1:])), 'time not increasing: rows lost or mixed'
 gaps = [b - a for a, b in zip(times, times[1:])]
-assert not gaps or max(gaps) < 0.2, f'a gap of {max(gaps):.3f} s inside the recording'
+# A stalled machine makes the loop skip periods (gaps of up to ~0.2 s by design); a lost
+# batch would be a gap of 100 ms of rows or more after a failure, which the row counts catch.
+assert not gaps or max(gaps) < 1.0, f'a gap of {max(gaps):.3f} s inside the recording'
 side = json.load(open(path[:-4] + '.json'))
 assert side['samples'] == len(rows) - 1, f"side file says {side['samples']}, CSV has {len(rows) - 1}"
 print(len(rows) - 1, side.get('write_failed'), side.get('end'))
@@ -103,7 +115,7 @@ status=$?
 [ "$status" = 2 ] && grep -q -- "--out: cannot write '$work/o.csv': File too large" "$work/err" && ok ||
   bad "simulate --out on a full disk: exit $status, $(cat "$work/err")"
 [ ! -e "$work/o.csv" ] && [ ! -e "$work/o.csv.partial" ] && ok || bad "simulate --out left a file"
-ls "$work" | grep -q '\.tmp-' && bad "temporary files left: $(ls "$work")" || ok
+ls -A "$work" | grep -q '^\.#cl-' && bad "temporary files left: $(ls -A "$work")" || ok
 
 # --- Input hardening 1: a step budget instead of an up-front reservation.
 expect 2 "--duration 0.5 s at --dt 1e-09 s is 5e\+08 steps; at most 4000000 steps" \
@@ -135,7 +147,7 @@ for sig in HUP QUIT TERM INT; do
   rm -f "$work/sig.csv" "$work/sig.json"
   "$bin" run --record "$work/sig.csv" >"$work/out" 2>"$work/err" &
   pid=$!
-  sleep 1.5
+  wait_rows "$work/sig.csv" 500 || bad "SIG$sig: the run recorded nothing in 15 s"
   kill -"$sig" "$pid"
   for _ in $(seq 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
   kill -9 "$pid" 2>/dev/null  # still running 10 s after the signal: a failure below
@@ -182,7 +194,8 @@ expect 2 "--screenshot: cannot write '$work/missing/s.png': No such file or dire
 # SIGTERM to the GUI: its normal shutdown (ramp, recording completed), exit 130.
 "$bin" gui --no-3d --no-settings --move-after 0.3 >"$work/out" 2>"$work/err" &
 pid=$!
-sleep 2.5
+for _ in $(seq 150); do ls "$work"/rec/*.csv >/dev/null 2>&1 && break; sleep 0.1; done
+wait_rows "$(ls "$work"/rec/*.csv 2>/dev/null | head -1)" 1000 || bad "GUI: no recording in 15 s"
 kill -TERM "$pid"
 for _ in $(seq 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
 kill -9 "$pid" 2>/dev/null

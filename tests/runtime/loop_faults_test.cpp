@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "fake_backend.h"
@@ -53,6 +54,39 @@ TEST(LoopFaults, AShortGapInTheFramesIsRiddenThrough) {
   EXPECT_EQ(recorder.samples.back().state, LoopState::kRunning);
   EXPECT_NE(backend.duties[599], Vec2::Zero());
   EXPECT_FALSE(backend.fresh[310]);  // the gap was there
+}
+
+TEST(LoopFaults, ALostLinkIsNotExtrapolatedBeyondOneSensorTimeout) {
+  test::FakeBackend backend;
+  // The trolley and the jib move at 0.1 m/s and 1 rad/s until the link goes at read 500.
+  backend.on_read = [&](std::uint64_t index) {
+    backend.position = Vec4(0.2 + 1e-4 * index, 1e-3 * index, 0.0, 0.0);
+  };
+  backend.stale_from_read = 500;
+  backend.fresh_again_from_read = 700;
+  test::Recorder recorder;
+  ControlLoop loop(backend, freeRun(800, &recorder));
+  ASSERT_TRUE(loop.launch().ok());  // idle: the estimator runs, nothing faults
+  loop.waitUntilFinished();
+  const auto& s = recorder.samples;
+  ASSERT_EQ(s.size(), 800u);
+  EXPECT_TRUE(s[499].fresh);
+  EXPECT_TRUE(s[510].fresh) << "a short gap is bridged by prediction";
+  EXPECT_GT(s[510].q[kX], s[499].q[kX]);
+  const double timeout_s = SafetyLimits{}.sensor_timeout_s;
+  std::size_t first_stale = 0;
+  for (std::size_t k = 500; k < 700 && !first_stale; ++k)
+    if (!s[k].fresh) first_stale = k;
+  ASSERT_GT(first_stale, 0u);
+  EXPECT_LE(s[first_stale].t_s - s[499].t_s, timeout_s + 2e-3);
+  for (std::size_t k = first_stale; k < 700; ++k) {
+    ASSERT_FALSE(s[k].fresh) << k;
+    ASSERT_EQ(s[k].q, s[first_stale].q) << "held, not extrapolated, at " << k;
+  }
+  // Beyond the gap: the measurement again, and no velocity invented across the jump.
+  EXPECT_TRUE(s[700].fresh);
+  EXPECT_NEAR(s[700].q[kX], 0.2 + 1e-4 * 700, 1e-12);
+  EXPECT_LT(std::abs(s[701].qd[kX]), 0.5) << "no spike from the 20 mm jump across the gap";
 }
 
 TEST(LoopFaults, ABackendReadErrorLatchesUntilReset) {

@@ -6,11 +6,44 @@ target_include_directories(ui_widgets_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(ui_widgets_test DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
+add_executable(ui_main_window_test main_window_test.cpp)
+target_link_libraries(ui_main_window_test PRIVATE cranelab_app Qt6::Test GTest::gtest)
+target_include_directories(ui_main_window_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(ui_main_window_test DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
 # The whole window with GL: under xvfb-run (the screenshot lands in this build folder).
-add_executable(ui_window_test window_xvfb_test.cpp)
+add_executable(ui_window_test window_xvfb_test.cpp ${PROJECT_SOURCE_DIR}/tests/hal/emulator_process.cpp)
 target_link_libraries(ui_window_test PRIVATE cranelab_app Qt6::Test GTest::gtest)
-target_compile_definitions(ui_window_test PRIVATE CRANELAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+target_include_directories(ui_window_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/hal)
+target_compile_definitions(ui_window_test PRIVATE CRANELAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+                           CRANELAB_EMULATOR_PATH="$<TARGET_FILE:cranelab-emulator>")
+add_dependencies(ui_window_test cranelab-emulator)
 add_test(NAME ui.window_under_xvfb
          COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:ui_window_test>)
 set_tests_properties(ui.window_under_xvfb PROPERTIES LABELS "ui;gl" TIMEOUT 120 RUN_SERIAL TRUE
                      ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+# The same window on a laptop's 1366×768 screen: E-stop, Move and the four plots on screen.
+add_test(NAME ui.window_fits_a_laptop_screen
+         COMMAND xvfb-run -a -s "-screen 0 1366x768x24" $<TARGET_FILE:ui_window_test>
+                 --gtest_filter=*FitsALaptopScreen*)
+set_tests_properties(ui.window_fits_a_laptop_screen PROPERTIES LABELS "ui;gl" TIMEOUT 120
+                     RUN_SERIAL TRUE ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
+# The live plots offscreen: history, gestures, readout, ticks, stale samples, exports (the
+# rendered panel, paused, zoomed, with the cursor readout, lands in this build folder).
+add_executable(ui_plots_test plots_test.cpp)
+target_link_libraries(ui_plots_test PRIVATE cranelab_ui Qt6::Test GTest::gtest)
+target_compile_definitions(ui_plots_test PRIVATE CRANELAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+gtest_discover_tests(ui_plots_test DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+# The tuning panel alone (offscreen): stability verdict and layer check, held-back sets on
+# hardware, presets with their controller, knobs, set-points. Screenshots land in this
+# build folder.
+add_executable(ui_tuning_test tuning_test.cpp)
+target_link_libraries(ui_tuning_test PRIVATE cranelab_app Qt6::Test GTest::gtest)
+target_compile_definitions(ui_tuning_test PRIVATE CRANELAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+                                                  CRANELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(ui_tuning_test DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

@@ -11,7 +11,10 @@ class FakeRuntimeLink final : public RuntimeLink {
   bool connectSimulator(const SimulatorOptions&, std::string*) override {
     return connected_ = true;
   }
-  bool connectSerial(const std::string&, std::string*) override { return connected_ = true; }
+  bool connectSerial(const std::string& path, std::string*) override {
+    serial_path = path;
+    return connected_ = true;
+  }
   void disconnect() override {
     connected_ = false;
     ++disconnects;
@@ -35,7 +38,7 @@ class FakeRuntimeLink final : public RuntimeLink {
     ++parameter_writes;
   }
   RuntimeParameters parameters() const override { return last; }
-  LoopStatus status() const override { return LoopStatus{}; }
+  LoopStatus status() const override { return loop_status; }
   LinkCounters counters() const override { return {}; }
   std::size_t drainTelemetry(std::vector<TelemetrySample>*) override { return 0; }
   void pushPayload(Coord, double) override {}
@@ -45,6 +48,10 @@ class FakeRuntimeLink final : public RuntimeLink {
       return false;
     }
     simulator_options = o;
+    return true;
+  }
+  bool resetSimulatedCrane(std::string*) override {
+    ++crane_resets;
     return true;
   }
   std::string recordingFolder() const override { return "/tmp"; }
@@ -64,12 +71,14 @@ class FakeRuntimeLink final : public RuntimeLink {
   void acknowledgeRecordingFailure() override { recording_failure.clear(); }
 
   RuntimeParameters last;
+  LoopStatus loop_status;   ///< what status() reports
+  std::string serial_path;  ///< the last connectSerial()
   SimulatorOptions simulator_options;
   bool refuse_simulator_options = false;
   bool recording_enabled = true;
   std::string recording_problem;  ///< what recordingFolderProblem() and start() report
   std::string recording_failure;
-  int parameter_writes = 0, starts = 0, estops = 0, disconnects = 0;
+  int parameter_writes = 0, starts = 0, estops = 0, disconnects = 0, crane_resets = 0;
 
  private:
   bool connected_ = false;

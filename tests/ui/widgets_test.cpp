@@ -268,7 +268,7 @@ TEST(MainWindow, EmergencyStopAndCloseLeaveThePwmAtZero) {
   std::stringstream row(last);
   std::vector<std::string> cells;
   for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
-  ASSERT_EQ(cells.size(), 17u);
+  ASSERT_EQ(cells.size(), 18u);
   EXPECT_EQ(std::stod(cells[11]), 0.0);  // U_x
   EXPECT_EQ(std::stod(cells[12]), 0.0);  // U_theta
 }

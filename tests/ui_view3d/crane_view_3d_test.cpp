@@ -2,7 +2,9 @@
 // a real X server (xvfb-run): the image is not blank, it changes when the jib slews, the mouse
 // orbits the camera and resetView() brings it back, the timer drives the frame rate, the view
 // survives re-parenting into another top-level window with its multisampling, and a screen grab
-// of the top-level window (QScreen::grabWindow) shows the native GL child window's pixels.
+// of the top-level window (QScreen::grabWindow) shows the native GL child window's pixels; the
+// default camera shows the whole crane at any θ and the target, the stale look is grey under a
+// banner, and the payload's drawn size follows its mass.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -23,6 +25,9 @@
 #include <QVBoxLayout>
 #include <QWidget>
 
+#include <Eigen/Geometry>
+
+#include "view3d/camera_fit.h"
 #include "view3d/crane_pose.h"
 #include "view3d/crane_view_3d.h"
 #include "view3d/payload_trail.h"
@@ -133,6 +138,70 @@ int framebufferSamples(CraneView3D& view) {
   return samples;
 }
 
+// Pixels whose colour is of the given hue band (degrees), strongly coloured and not dark.
+double hueFraction(const QImage& image, double hue_from, double hue_to, double min_saturation,
+                   const QRect& area = {}) {
+  const QRect r = area.isNull() ? image.rect() : area;
+  int hits = 0;
+  for (int y = r.top(); y <= r.bottom(); ++y) {
+    for (int x = r.left(); x <= r.right(); ++x) {
+      const QColor c = QColor::fromRgb(image.pixel(x, y));
+      const double hue = c.hsvHueF() * 360.0;
+      if (c.hsvSaturationF() >= min_saturation && c.valueF() > 0.3 && hue >= hue_from &&
+          hue <= hue_to)
+        ++hits;
+    }
+  }
+  return static_cast<double>(hits) / (static_cast<double>(r.width()) * r.height());
+}
+
+double meanSaturation(const QImage& image, const QRect& area) {
+  double sum = 0.0;
+  for (int y = area.top(); y <= area.bottom(); ++y)
+    for (int x = area.left(); x <= area.right(); ++x)
+      sum += QColor::fromRgb(image.pixel(x, y)).hsvSaturationF();
+  return sum / (static_cast<double>(area.width()) * area.height());
+}
+
+// The projected points' bounding rectangle (px).
+struct Extent {
+  double left = 1e300, top = 1e300, right = -1e300, bottom = -1e300;
+  void add(const QPointF& p) {
+    left = std::min(left, p.x());
+    right = std::max(right, p.x());
+    top = std::min(top, p.y());
+    bottom = std::max(bottom, p.y());
+  }
+  double width() const { return right - left; }
+  double height() const { return bottom - top; }
+};
+
+// Every corner of `box` appears inside the view of size `size` (device pixels). Also widens
+// `extent` to the projected corners.
+QString cornersOutside(const CraneView3D& view, const std::array<Eigen::Vector3d, 2>& box,
+                       const QSize& size, Extent* extent) {
+  if ((box[0].array() > box[1].array()).any()) return QStringLiteral("empty bounds");
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d corner((i & 1) ? box[1].x() : box[0].x(),
+                                 (i & 2) ? box[1].y() : box[0].y(),
+                                 (i & 4) ? box[1].z() : box[0].z());
+    const std::optional<QPointF> p = view.projectToView(corner);
+    if (!p) return QStringLiteral("a corner is behind the camera");
+    extent->add(*p);
+    if (p->x() < 0 || p->y() < 0 || p->x() > size.width() || p->y() > size.height()) {
+      return QStringLiteral("corner (%1, %2, %3) m at (%4, %5) px, outside %6 x %7")
+          .arg(corner.x())
+          .arg(corner.y())
+          .arg(corner.z())
+          .arg(p->x())
+          .arg(p->y())
+          .arg(size.width())
+          .arg(size.height());
+    }
+  }
+  return {};
+}
+
 // About one second of motion into q_end (slewing, the trolley travelling, a decaying swing), fed
 // at 60 Hz as the main window would, so that the trail has something to show.
 void driveInto(CraneView3D& view, const Vec4& q_end, double t_end) {
@@ -166,6 +235,11 @@ class CraneView3DTest : public QObject {
   void toolTipAndWindowShortcutsReachThroughTheGlWindow();
   void survivesReparenting();
   void screenGrabOfTheTopLevelShowsTheView();
+  void cameraFitShowsEveryPointTightly();
+  void homeViewShowsTheWholeCraneAndTheTarget();
+  void homeViewShowsTheWholeCraneAndTheTarget_data();
+  void staleCraneIsGreyUnderABanner();
+  void payloadGrowsWithItsMass();
 };
 
 void CraneView3DTest::poseMatchesModelGeometry() {
@@ -412,6 +486,158 @@ void CraneView3DTest::screenGrabOfTheTopLevelShowsTheView() {
   const double differs = changedFraction(frame, shown);
   qInfo("screen grab vs framebuffer: %.2f %% of the pixels differ", 100.0 * differs);
   QVERIFY2(differs < 0.01, "the screen does not show what the view rendered");
+}
+
+// The fit alone: every point inside the frustum, and the binding side touching its edge.
+void CraneView3DTest::cameraFitShowsEveryPointTightly() {
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 200; ++i) {
+    const double a = 0.7 * i, b = 1.3 * i;
+    points.emplace_back(std::sin(a) * 0.8, std::cos(b) * 0.5, 0.6 + 0.6 * std::sin(a + b));
+  }
+  const Eigen::Vector3d direction(-0.3, 1.0, -0.65), up(0, 0, 1);
+  const double fov = 30 * kDeg, margin = 0.05;
+  for (const double aspect : {0.5, 1.0, 4.0 / 3.0, 2.5}) {
+    const view3d::CameraFit fit =
+        view3d::fitCamera(points, direction, up, fov, aspect, margin, Eigen::Vector3d(0, 0, 0.6));
+    const Eigen::Vector3d f = (fit.center - fit.eye).normalized();
+    QVERIFY(std::abs(f.dot(direction.normalized()) - 1.0) < 1e-12);
+    const Eigen::Vector3d r = f.cross(fit.up).normalized();
+    const double tan_y = std::tan(fov / 2), tan_x = tan_y * aspect;
+    double worst = 0.0;  // the largest |coordinate| / half-extent, 1 at the frustum's edge
+    for (const Eigen::Vector3d& p : points) {
+      const Eigen::Vector3d d = p - fit.eye;
+      const double z = d.dot(f);
+      QVERIFY(z > 0);
+      worst = std::max(
+          {worst, std::abs(d.dot(r)) / (z * tan_x), std::abs(d.dot(fit.up)) / (z * tan_y)});
+    }
+    QVERIFY2(std::abs(worst - (1.0 - margin)) < 1e-9, qPrintable(QString::number(worst)));
+  }
+}
+
+void CraneView3DTest::homeViewShowsTheWholeCraneAndTheTarget_data() {
+  QTest::addColumn<QSize>("size");
+  QTest::newRow("800x600") << QSize(800, 600);
+  QTest::newRow("480x640 (tall)") << QSize(480, 640);
+  QTest::newRow("1000x360 (wide)") << QSize(1000, 360);
+}
+
+// The issue: at θ = 0 the jib and the counter-jib were cut off at start. The default camera
+// (at start, and after Ctrl+R whatever the user did) shows the whole crane at any θ, with the
+// hook at its lowest, and the target marker, in the view's aspect ratio.
+void CraneView3DTest::homeViewShowsTheWholeCraneAndTheTarget() {
+  SKIP_WITHOUT_GL();
+  QFETCH(QSize, size);
+  CraneView3D view;
+  view.setFrameRate(0);
+  view.resize(size);
+  view.setTarget(0.9, -60 * kDeg);  // a far target, off to the camera's side
+  view.setCraneState(Vec4(0.55, 0.0, 0.0, 0.0), 0.0);
+  view.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&view));
+  QTest::qWait(50);
+  QImage image = view.grabFramebuffer();
+  if (size == QSize(800, 600)) QVERIFY(image.save(outputPath("view3d-home-theta0.png")));
+  for (const double theta_deg : {0.0, 135.0, -90.0}) {
+    view.setCraneState(Vec4(0.55, theta_deg * kDeg, 0.0, 0.0), 1.0 + theta_deg);
+    if (theta_deg != 0.0) {
+      // The user orbits and zooms in, then presses Ctrl+R.
+      QWindow* window = view.renderWindow();
+      QTest::mousePress(window, Qt::LeftButton, {}, QPoint(100, 100));
+      for (int i = 1; i <= 5; ++i) QTest::mouseMove(window, QPoint(100 + 30 * i, 100 + 10 * i));
+      QTest::mouseRelease(window, Qt::LeftButton, {}, QPoint(250, 150));
+      QTest::mouseClick(window, Qt::RightButton, {}, QPoint(250, 150));
+      QVERIFY(changedFraction(image, view.grabFramebuffer()) > 0.01);  // the drag took effect
+      view.resetView();
+    }
+    image = view.grabFramebuffer();
+    Extent extent;
+    const QString crane = cornersOutside(view, view.craneBounds(), image.size(), &extent);
+    QVERIFY2(crane.isEmpty(),
+             qPrintable(QStringLiteral("θ = %1°: crane: ").arg(theta_deg) + crane));
+    const QString target = cornersOutside(view, view.targetBounds(), image.size(), &extent);
+    QVERIFY2(target.isEmpty(),
+             qPrintable(QStringLiteral("θ = %1°: target: ").arg(theta_deg) + target));
+    // And not lost in the distance: the fit is tight on one axis.
+    const double fill = std::max(extent.width() / image.width(), extent.height() / image.height());
+    qInfo("θ = %.0f°: crane and target span %.0f x %.0f px of %d x %d", theta_deg, extent.width(),
+          extent.height(), image.width(), image.height());
+    QVERIFY2(fill > 0.6, "the default camera is far away from the crane");
+  }
+}
+
+// After a lost link: grey and translucent, under a banner; back to normal when measured again.
+void CraneView3DTest::staleCraneIsGreyUnderABanner() {
+  SKIP_WITHOUT_GL();
+  CraneView3D view;
+  view.setFrameRate(0);
+  view.resize(800, 600);
+  view.setTarget(0.45, 75 * kDeg);
+  view.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&view));
+  driveInto(view, Vec4(0.3, 45 * kDeg, 10 * kDeg, -5 * kDeg), 10.0);
+  const QImage live = view.grabFramebuffer();
+  QVERIFY(!view.isStale());
+  view.setStale(true);
+  QVERIFY(view.isStale());
+  const QImage stale = view.grabFramebuffer();
+  QVERIFY(stale.save(outputPath("view3d-stale.png")));
+  VERIFY_NOT_BLANK(stale);
+
+  const QRect below_banner(0, 70, live.width(), live.height() - 70);
+  const double yellow_live = hueFraction(live, 30, 55, 0.5, below_banner);
+  const double yellow_stale = hueFraction(stale, 30, 55, 0.5, below_banner);
+  const double blue_live = hueFraction(live, 200, 230, 0.45, below_banner);
+  const double blue_stale = hueFraction(stale, 200, 230, 0.45, below_banner);
+  const double sat_live = meanSaturation(live, below_banner);
+  const double sat_stale = meanSaturation(stale, below_banner);
+  qInfo(
+      "crane yellow %.2f %% -> %.2f %%, payload blue %.2f %% -> %.2f %%, mean saturation "
+      "%.3f -> %.3f",
+      100 * yellow_live, 100 * yellow_stale, 100 * blue_live, 100 * blue_stale, sat_live,
+      sat_stale);
+  QVERIFY2(yellow_live > 0.005, "the live crane is not drawn in its colours");
+  QVERIFY2(yellow_stale < 0.1 * yellow_live, "the stale crane keeps its colour");
+  QVERIFY2(blue_stale < 0.2 * blue_live, "the stale payload keeps its colour");
+  QVERIFY(sat_stale < 0.8 * sat_live);
+  // The banner: strong red across the top centre.
+  const QRect top(live.width() / 4, 0, live.width() / 2, 60);
+  const double red_live =
+      hueFraction(live, 0, 12, 0.6, top) + hueFraction(live, 350, 360, 0.6, top);
+  const double red_stale =
+      hueFraction(stale, 0, 12, 0.6, top) + hueFraction(stale, 350, 360, 0.6, top);
+  qInfo("red in the top band: %.1f %% -> %.1f %%", 100 * red_live, 100 * red_stale);
+  QVERIFY2(red_stale > 0.15 && red_live < 0.01, "no NO SIGNAL banner");
+
+  view.setStale(false);
+  const double back = changedFraction(live, view.grabFramebuffer());
+  QVERIFY2(back < 0.001, "measured again, the view does not look as before");
+}
+
+// The simulator's mass switch (0.25-4 x): the drawn payload's volume follows the mass.
+void CraneView3DTest::payloadGrowsWithItsMass() {
+  SKIP_WITHOUT_GL();
+  CraneView3D view;
+  view.setFrameRate(0);
+  view.resize(800, 600);
+  view.setCraneState(Vec4(0.4, -60 * kDeg, 0.0, 0.0), 0.0);  // the payload towards the camera
+  view.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&view));
+  QCOMPARE(view.payloadMassScale(), 1.0);
+  const auto blue = [&](double scale) {
+    view.setPayloadMassScale(scale);
+    return hueFraction(view.grabFramebuffer(), 200, 230, 0.45);
+  };
+  const double nominal = blue(1.0), heavy = blue(4.0), light = blue(0.25);
+  view.setPayloadMassScale(-1.0);  // ignored
+  QCOMPARE(view.payloadMassScale(), 0.25);
+  qInfo("payload pixels at 0.25 / 1 / 4 x the mass: %.3f / %.3f / %.3f %%", 100 * light,
+        100 * nominal, 100 * heavy);
+  // Its area on the screen goes with the size squared: (4^(1/3))^2 = 2.52.
+  QVERIFY(nominal > 0.0005);
+  QVERIFY(heavy > 2.0 * nominal && heavy < 3.2 * nominal);
+  QVERIFY(light < 0.5 * nominal && light > 0.25 * nominal);
 }
 
 int main(int argc, char** argv) {

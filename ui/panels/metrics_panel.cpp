@@ -11,6 +11,24 @@ namespace {
 QString num(double v, int decimals, const QString& unit) {
   return std::isfinite(v) ? QString::number(v, 'f', decimals) + " " + unit : QString("—");
 }
+
+// The move's metrics stop at the first push; this says so and how the crane took the push.
+QString disturbanceText(const MoveMetrics& m, double elapsed_s) {
+  const double deg = 180.0 / M_PI;
+  const DisturbanceMetrics& d = m.disturbance;
+  QString text = QString("<br><i>") +
+                 MetricsPanel::tr("frozen at the push at %1 s (move running %2 s)")
+                     .arg(d.push_time_s, 0, 'f', 1)
+                     .arg(elapsed_s, 0, 'f', 1) +
+                 "</i>";
+  if (!std::isfinite(d.elapsed_s)) return text;
+  return text + "<br>" +
+         MetricsPanel::tr("after the last push: settled α %1, β %2")
+             .arg(num(d.alpha_settle_time_s, 2, "s"), num(d.beta_settle_time_s, 2, "s")) +
+         "<br>" +
+         MetricsPanel::tr("max |e| since: x %1, θ %2")
+             .arg(num(d.max_x_error_m * 1000, 1, "mm"), num(d.max_theta_error_rad * deg, 2, "°"));
+}
 }  // namespace
 
 MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
@@ -22,7 +40,13 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
   table_->setTextFormat(Qt::RichText);
   table_->setToolTip(
       tr("Rise 10-90 % of the move; steady-state error = mean |e| over the last second; "
-         "swing settled = |angle| stays below 0.5°"));
+         "swing settled = |angle| stays below 0.5°.\n"
+         "— for rise and overshoot: the axis moved less than %1 mm (θ: %2°), too little "
+         "for a step response.\n"
+         "Only measured samples count (not the held values after a lost link). A push "
+         "freezes the move's metrics; the line below them then shows the recovery.")
+          .arg(kMinMoveX_m * 1000, 0, 'f', 0)
+          .arg(kMinMoveTheta_rad * 180.0 / M_PI, 0, 'f', 0));
   inner->addWidget(table_);
   layout->addWidget(box);
   clearMetrics();
@@ -50,7 +74,8 @@ void MetricsPanel::showMetrics(const MoveMetrics& m, double elapsed_s) {
   html += QString("</table>") +
           tr("swing settled: α %1, β %2 (after %3 s)")
               .arg(num(m.alpha_settle_time_s, 2, "s"), num(m.beta_settle_time_s, 2, "s"))
-              .arg(elapsed_s, 0, 'f', 1);
+              .arg(m.response_s, 0, 'f', 1);
+  if (m.frozen_at_push) html += disturbanceText(m, elapsed_s);
   table_->setText(html);
 }
 

@@ -48,9 +48,14 @@ SimulatorPanel::SimulatorPanel(QWidget* parent) : QWidget(parent) {
   mass_scale_->setValue(1.0);
   mass_scale_->setSuffix(" ×");
   mass_scale_->setToolTip(tr("Simulated payload mass / the controller's nominal 0.32 kg"));
+  reset_crane_ = new QPushButton(tr("Reset crane to rest"));
+  reset_crane_->setToolTip(
+      tr("The simulated crane back to x = 0.05 m, θ = 0, no swing, at rest (when stopped)"));
+  connect(reset_crane_, &QPushButton::clicked, this, &SimulatorPanel::resetCraneRequested);
   form->addRow(noise_);
   form->addRow(friction_);
   form->addRow(tr("Payload mass"), mass_scale_);
+  form->addRow(reset_crane_);
   auto emit_options = [this] { emit optionsChanged(options()); };
   connect(noise_, &QCheckBox::toggled, this, emit_options);
   connect(friction_, &QCheckBox::toggled, this, emit_options);
@@ -60,6 +65,15 @@ SimulatorPanel::SimulatorPanel(QWidget* parent) : QWidget(parent) {
 
 SimulatorOptions SimulatorPanel::options() const {
   return {friction_->isChecked(), mass_scale_->value(), noise_->isChecked()};
+}
+
+void SimulatorPanel::setRunning(bool running) {
+  const QString why = running ? tr("Stop the run to change this") : QString();
+  for (QWidget* w : {static_cast<QWidget*>(noise_), static_cast<QWidget*>(friction_),
+                     static_cast<QWidget*>(mass_scale_), static_cast<QWidget*>(reset_crane_)}) {
+    w->setEnabled(!running);
+    w->setStatusTip(why);
+  }
 }
 
 void SimulatorPanel::setOptions(const SimulatorOptions& o) {

@@ -8,6 +8,7 @@
 
 class QCheckBox;
 class QDoubleSpinBox;
+class QPushButton;
 
 namespace cranelab::ui {
 
@@ -17,12 +18,19 @@ class SimulatorPanel : public QWidget {
   explicit SimulatorPanel(QWidget* parent = nullptr);
   SimulatorOptions options() const;
   void setOptions(const SimulatorOptions& o);
+  /// While the drives are on the switches cannot change (the simulator restarts with them):
+  /// they are greyed, not refused after the click. Pushes stay available.
+  void setRunning(bool running);
+  QPushButton* resetCraneButton() const { return reset_crane_; }
 
  signals:
   void pushRequested(cranelab::Coord axis, double delta_rad_per_s);
   void optionsChanged(const cranelab::ui::SimulatorOptions& options);
+  /// "Reset crane to rest": the simulated crane back to its start pose, at rest.
+  void resetCraneRequested();
 
  private:
+  QPushButton* reset_crane_;
   QCheckBox* noise_;
   QCheckBox* friction_;
   QDoubleSpinBox* mass_scale_;

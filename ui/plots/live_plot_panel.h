@@ -1,21 +1,28 @@
 #pragma once
 // The live plots: x with x_d, theta with theta_d (deg), alpha and beta (deg), and the
-// control inputs (F_x, F_theta or the PWM duties) over a rolling window. Samples are
-// appended as they are drained; refresh() redraws at frame rate from a timer, never
-// per sample, decimating each series to the chart's pixel width.
-#include <array>
+// control inputs (F_x, F_theta or the PWM duties), on one shared time axis. Samples are
+// appended as they are drained and kept for the whole run (SignalHistory); refresh()
+// redraws at frame rate from a timer, never per sample, reading per pixel column only
+// what the screen can show. Zoom, pan, pause, the cursor readout and the exports are
+// described in docs/gui.md section 4.
+#include <cstdint>
 #include <memory>
 #include <vector>
 
+#include <QPointF>
+#include <QVector>
 #include <QWidget>
 
+#include "plots/plot_view_state.h"
 #include "plots/signal_history.h"
 #include "runtime/telemetry_ring.h"
 
+class QAction;
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
-class QPushButton;
+class QLabel;
+class QMenu;
 
 namespace cranelab::ui {
 
@@ -32,11 +39,42 @@ class LivePlotPanel : public QWidget {
   void setWindowSeconds(double seconds);
   double windowSeconds() const;
   bool paused() const;
-  /// The plots as one image, for "export PNG".
+  /// The time axis follows the newest data and every value axis fits its data.
+  bool autoRangeOn() const;
+  /// The plots as one image, as on screen.
   QImage renderImage();
   /// Points drawn in the last refresh (all series): the decimation's output size.
   int lastPointCount() const { return last_point_count_; }
   const SignalHistory& history() const { return history_; }
+
+  // Exports. Each returns an empty string on success, or "cannot write '<path>': <reason>";
+  // a failed export leaves no file under `path`.
+  /// The panel (control row and plots) at `scale` x its size in pixels.
+  QString exportPng(const QString& path, double scale = 1.0);
+  /// The panel as a vector drawing: a group of strokes per drawn line piece.
+  QString exportSvg(const QString& path);
+  /// The samples of the shown time range (plot_export.h: columns and units).
+  QString exportVisibleCsv(const QString& path) const;
+  /// Adds "Export plots as PNG…" (Ctrl+E, asks for the scale), "Export plots as SVG…" and
+  /// "Export visible window as CSV…" to `menu`; failures are shown in a message box.
+  void addExportActions(QMenu* menu);
+  /// Checkable "Pause plots" (Ctrl+P) and "Auto-range plots" (Ctrl+A). Ctrl+A works even
+  /// while a number box has the focus (it would select the box's text otherwise), in the
+  /// window the action is added to. Not added to any widget here: the owner puts them in
+  /// its menus, in place of its own.
+  QAction* pauseAction() const { return pause_action_; }
+  QAction* autoRangeAction() const { return auto_range_action_; }
+
+  // What the plots show (tests, exports).
+  int plotCount() const { return static_cast<int>(plots_.size()); }
+  TimePlot& plot(int index) { return *plots_[index]; }
+  TimeInterval shownTimeRange() const { return shown_time_; }
+  ValueRange shownValueRange(int plot) const { return shown_values_[plot]; }
+  /// The points last given to a series, in shown units; NaN values mark gaps.
+  const QVector<QPointF>& drawnPoints(int plot, int series) const { return drawn_[plot][series]; }
+  /// The cursor line and readout at time t on every plot (what hovering does).
+  void showCursorAt(double t);
+  void hideCursor();
 
  public slots:
   void refresh();
@@ -44,20 +82,51 @@ class LivePlotPanel : public QWidget {
   void autoRange();
 
  private:
-  struct PlotSpec;
+  struct SeriesSpec {
+    QString name;
+    QString unit;  ///< of the readout
+    Channel channel;
+  };
+  struct PlotSpec {
+    double scale = 1.0;     ///< SI -> shown unit
+    double min_span = 1.0;  ///< auto-range of a flat signal: at least this wide
+    std::vector<SeriesSpec> series;
+  };
   void buildToolbar(QWidget* bar);
-  void drawPlot(int plot, double t_begin, double t_end);
+  void buildActions();
+  void connectGestures(int plot);
+  void setInputs(bool pwm);
+  void viewChanged();
+  void syncControls();
+  void restartClock();
+  ValueRange drawPlot(int plot, const std::vector<LevelSpan>& plan, const TimeInterval& time,
+                      const std::vector<TimeInterval>& stale, int columns);
+  void updateCursor();
+  QString readout(int plot, int series, double t, double tolerance_s) const;
+  void exportInteractively(int kind);
 
   SignalHistory history_;
+  PlotViewState state_;
   std::vector<std::unique_ptr<TimePlot>> plots_;
-  std::vector<std::vector<Channel>> channels_;  ///< per plot, per series
-  std::vector<double> scale_;                   ///< per plot: SI -> shown unit
+  std::vector<PlotSpec> specs_;
+  std::vector<std::vector<QVector<QPointF>>> drawn_;
+  TimeInterval shown_time_{0.0, 1.0};
+  std::vector<ValueRange> shown_values_;
   QDoubleSpinBox* window_ = nullptr;
   QCheckBox* pause_ = nullptr;
   QCheckBox* auto_range_ = nullptr;
+  QLabel* paused_badge_ = nullptr;
+  QLabel* held_hint_ = nullptr;
   QComboBox* inputs_ = nullptr;
-  double paused_at_ = 0.0;
+  QAction* pause_action_ = nullptr;
+  QAction* auto_range_action_ = nullptr;
+  bool cursor_on_ = false;
+  double cursor_fraction_ = 0.0;  ///< of the shown time range: stays under a still mouse
   int last_point_count_ = 0;
+  // Skips a redraw that would draw the same (paused, nothing new in range).
+  std::uint64_t view_generation_ = 0;
+  std::uint64_t clock_epoch_ = 0;
+  std::vector<double> last_key_;
 };
 
 }  // namespace cranelab::ui

@@ -22,10 +22,9 @@ double squaredDistanceToSegment(PixelPoint p, PixelPoint a, PixelPoint b) {
   return ex * ex + ey * ey;
 }
 
-}  // namespace
-
-QVector<QPointF> simplifyForPixels(const QVector<QPointF>& points, PixelScale scale,
-                                   double tolerance_px) {
+/// Ramer-Douglas-Peucker on one piece (no gap markers).
+QVector<QPointF> simplifyRun(const QVector<QPointF>& points, PixelScale scale,
+                             double tolerance_px) {
   const int n = static_cast<int>(points.size());
   if (n <= 2 || !(tolerance_px > 0.0)) return points;
   std::vector<PixelPoint> px(n);
@@ -55,6 +54,27 @@ QVector<QPointF> simplifyForPixels(const QVector<QPointF>& points, PixelScale sc
   out.reserve(n);
   for (int i = 0; i < n; ++i)
     if (keep[i]) out.append(points[i]);
+  return out;
+}
+
+}  // namespace
+
+QVector<QPointF> simplifyForPixels(const QVector<QPointF>& points, PixelScale scale,
+                                   double tolerance_px) {
+  if (std::none_of(points.begin(), points.end(),
+                   [](const QPointF& p) { return std::isnan(p.y()); }))
+    return simplifyRun(points, scale, tolerance_px);
+  // Each piece between gap markers on its own: a chord across a gap would drop the points
+  // that end and start the pieces.
+  QVector<QPointF> out;
+  out.reserve(points.size());
+  qsizetype begin = 0;
+  for (qsizetype i = 0; i <= points.size(); ++i) {
+    if (i < points.size() && !std::isnan(points[i].y())) continue;
+    if (i > begin) out += simplifyRun(points.mid(begin, i - begin), scale, tolerance_px);
+    if (i < points.size()) out.append(points[i]);
+    begin = i + 1;
+  }
   return out;
 }
 

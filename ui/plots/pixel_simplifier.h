@@ -17,6 +17,7 @@ struct PixelScale {
 
 /// The polyline with every point removed whose removal moves the drawn line by at most
 /// `tolerance_px` pixels. The first and last points are always kept; order is kept.
+/// Gap markers (a NaN value) are kept, and the pieces between them simplified apart.
 QVector<QPointF> simplifyForPixels(const QVector<QPointF>& points, PixelScale scale,
                                    double tolerance_px = 0.25);
 

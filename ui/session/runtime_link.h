@@ -51,6 +51,9 @@ class RuntimeLink {
   virtual void pushPayload(Coord axis, double delta_rad_per_s) = 0;
   /// Simulator only: new teaching switches, applied from the current simulated state.
   virtual bool setSimulatorOptions(const SimulatorOptions& options, std::string* error) = 0;
+  /// Simulator only, not while the drives are on: the simulated crane back to its start
+  /// pose at rest (a fresh connection; the loop's clock restarts).
+  virtual bool resetSimulatedCrane(std::string* error) = 0;
   /// Where runs are recorded (a folder), for the UI to show.
   virtual std::string recordingFolder() const = 0;
   /// Records from the next run on into `folder` (created if missing); false with the reason

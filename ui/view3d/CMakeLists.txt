@@ -15,6 +15,8 @@ add_library(cranelab_ui_view3d STATIC
   crane_view_3d.cpp
   crane_scene.cpp
   crane_pose.cpp
+  camera_fit.cpp
+  text_label.cpp
   mesh_builder.cpp
   payload_trail.cpp
   frame_rate_counter.cpp

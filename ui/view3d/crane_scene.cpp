@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include <osg/BlendFunc>
+#include <osg/ComputeBoundsVisitor>
 #include <osg/Depth>
 #include <osg/Geode>
 #include <osg/Light>
@@ -13,7 +15,10 @@
 #include <osg/LineWidth>
 #include <osg/Material>
 
+#include <QString>
+
 #include "view3d/mesh_builder.h"
+#include "view3d/text_label.h"
 
 namespace cranelab::ui::view3d {
 
@@ -38,6 +43,15 @@ constexpr float kCounterJibEnd = -0.34f;
 constexpr float kPanel = 0.06f;
 constexpr float kApex = kRail + 0.30f;
 constexpr float kCableRadius = 0.0022f;  // thicker than real so that it stays >1 px wide
+// The payload at its nominal mass: a cylinder centred on the cable's end, a hook ring above.
+constexpr float kPayloadRadius = 0.026f;
+constexpr float kPayloadTop = 0.022f;
+constexpr float kPayloadBottom = -0.028f;
+constexpr float kHookTop = 0.032f;
+constexpr float kShadowRadius = 0.032f;
+// Labels carry this node mask bit: their size is in screen pixels, so bounds and framing skip
+// them (a bounding box would read their pixels as metres).
+constexpr unsigned int kLabelMask = 0x2u;
 
 // --- Colours: an industrial palette on a light background.
 const osg::Vec4 kBackground(0.89f, 0.91f, 0.94f, 1.0f);
@@ -53,6 +67,10 @@ const osg::Vec4 kGridMinor(0.80f, 0.82f, 0.85f, 1.0f);
 const osg::Vec4 kGridMajor(0.64f, 0.67f, 0.72f, 1.0f);
 const osg::Vec4 kAxisX(0.80f, 0.20f, 0.18f, 1.0f);
 const osg::Vec4 kAxisY(0.20f, 0.62f, 0.25f, 1.0f);
+const osg::Vec4 kAnnotation(0.30f, 0.32f, 0.36f, 1.0f);
+// Stale: what no longer shows the crane as it is. Grey (no hue: it reads as "not live" on any
+// screen) and translucent (the parts are where they were, not where they are).
+const osg::Vec4 kStale(0.55f, 0.56f, 0.58f, 0.45f);
 
 osg::Vec4 withAlpha(osg::Vec4 colour, float alpha) {
   colour.a() = alpha;
@@ -177,6 +195,27 @@ osg::ref_ptr<osg::Geode> axisLine(const osg::Vec3& direction, const osg::Vec4& c
   return flat(makeLines(line), colour, 2.5f);
 }
 
+// A quarter arc on the floor from +x towards +y with an arrow head: the sense of positive θ.
+osg::ref_ptr<osg::Geode> thetaArrow() {
+  constexpr float kRadius = 0.30f, kZ = 0.003f;
+  constexpr float kFrom = 0.12f, kTo = 1.40f;  // rad
+  osg::ref_ptr<osg::Vec3Array> lines = new osg::Vec3Array;
+  const auto at = [&](float angle, float radius) {
+    return osg::Vec3(radius * std::cos(angle), radius * std::sin(angle), kZ);
+  };
+  constexpr int kSegments = 24;
+  for (int i = 0; i < kSegments; ++i) {
+    lines->push_back(at(kFrom + (kTo - kFrom) * static_cast<float>(i) / kSegments, kRadius));
+    lines->push_back(at(kFrom + (kTo - kFrom) * static_cast<float>(i + 1) / kSegments, kRadius));
+  }
+  const osg::Vec3 tip = at(kTo, kRadius);
+  for (const float side : {-1.0f, 1.0f}) {
+    lines->push_back(tip);
+    lines->push_back(at(kTo - 0.09f, kRadius + side * 0.025f));
+  }
+  return flat(makeLines(lines), kAnnotation, 2.0f);
+}
+
 // The floor, a 0.1 m grid (0.5 m major lines), and the +x / +y axes that θ is measured from.
 osg::ref_ptr<osg::Group> makeFloor() {
   osg::ref_ptr<osg::Group> floor = new osg::Group;
@@ -187,6 +226,7 @@ osg::ref_ptr<osg::Group> makeFloor() {
   floor->addChild(flat(makeLines(gridLines(0.5f, 0.001f, false)), kGridMajor, 1.5f));
   floor->addChild(axisLine(osg::Vec3(1, 0, 0), kAxisX));
   floor->addChild(axisLine(osg::Vec3(0, 1, 0), kAxisY));
+  floor->addChild(thetaArrow());
   return floor;
 }
 
@@ -323,14 +363,15 @@ osg::ref_ptr<osg::Geode> makeCable() {
 // A cylindrical weight centred on the cable's end, with a hook ring above it.
 osg::ref_ptr<osg::Geode> makePayload() {
   MeshBuilder mesh;
-  mesh.addTube(osg::Vec3(0, 0, 0.022f), osg::Vec3(0, 0, -0.028f), 0.026f, true, 32);
-  mesh.addTube(osg::Vec3(0, 0, 0.022f), osg::Vec3(0, 0, 0.032f), 0.006f, true, 12);
+  mesh.addTube(osg::Vec3(0, 0, kPayloadTop), osg::Vec3(0, 0, kPayloadBottom), kPayloadRadius, true,
+               32);
+  mesh.addTube(osg::Vec3(0, 0, kPayloadTop), osg::Vec3(0, 0, kHookTop), 0.006f, true, 12);
   return solid(mesh, kPayload, 60.0f);
 }
 
 osg::ref_ptr<osg::Geode> makeShadow() {
   MeshBuilder mesh;
-  mesh.addRing(osg::Vec3(0, 0, 0), 0.0f, 0.032f, 32);
+  mesh.addRing(osg::Vec3(0, 0, 0), 0.0f, kShadowRadius, 32);
   return flat(mesh, osg::Vec4(0.0f, 0.0f, 0.0f, 0.16f));
 }
 
@@ -376,24 +417,64 @@ osg::ref_ptr<osg::Geometry> makeTrailGeometry() {
   return trail;
 }
 
+// The grey translucent look of a stale crane: it overrides the parts' own materials.
+osg::ref_ptr<osg::StateSet> makeStaleState() {
+  osg::ref_ptr<osg::StateSet> state = new osg::StateSet;
+  osg::ref_ptr<osg::Material> material = new osg::Material;
+  material->setAmbient(osg::Material::FRONT_AND_BACK, kStale);
+  material->setDiffuse(osg::Material::FRONT_AND_BACK, kStale);
+  material->setSpecular(osg::Material::FRONT_AND_BACK, osg::Vec4(0, 0, 0, 1));
+  const auto override_on = osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE;
+  state->setAttributeAndModes(material, override_on);
+  state->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA),
+                              override_on);
+  state->setRenderBinDetails(10, "DepthSortedBin", osg::StateSet::OVERRIDE_RENDERBIN_DETAILS);
+  return state;
+}
+
+osg::BoundingBox boundsOf(osg::Node* node) {
+  osg::ComputeBoundsVisitor visitor;
+  visitor.setTraversalMask(~kLabelMask);
+  node->accept(visitor);
+  return visitor.getBoundingBox();
+}
+
+void addCorners(const osg::BoundingBox& box, std::vector<Eigen::Vector3d>* points) {
+  if (!box.valid()) return;
+  for (unsigned int i = 0; i < 8; ++i) {
+    const osg::Vec3 c = box.corner(i);
+    points->emplace_back(c.x(), c.y(), c.z());
+  }
+}
+
 }  // namespace
 
-CraneScene::CraneScene() : root_(new osg::Group) {
+CraneScene::CraneScene() : root_(new osg::Group), crane_(new osg::Group) {
   addLights(root_);
   addStaticParts();
+  root_->addChild(crane_);
   addMovingParts();
   addTarget();
   addTrail();
+  addLabels();
+  addBanner();
+  stale_state_ = makeStaleState();
+  measureRigidParts();
   setPose(cranePose(Vec4::Zero(), 0.5));
 }
 
-CameraHome CraneScene::home() {
+osg::Vec3d CraneScene::homeViewDirection() {
   // From the −y side, a little towards +x and ~30° up: θ = 0 points to the right, and the jib
   // stays readable (not end-on) over most of its rotation.
-  const osg::Vec3d center(0.05, 0.12, 0.62);
-  osg::Vec3d towards_eye(0.3, -1.0, 0.65);
-  towards_eye.normalize();
-  return {center + towards_eye * 3.1, center, osg::Vec3d(0, 0, 1)};
+  return -osg::Vec3d(0.3, -1.0, 0.65);
+}
+
+osg::Vec3d CraneScene::homeUp() {
+  return osg::Vec3d(0, 0, 1);
+}
+
+osg::Vec3d CraneScene::homePivot() {
+  return osg::Vec3d(0.0, 0.0, 0.6);
 }
 
 osg::Vec4 CraneScene::background() {
@@ -402,20 +483,23 @@ osg::Vec4 CraneScene::background() {
 
 void CraneScene::addStaticParts() {
   root_->addChild(makeFloor());
-  root_->addChild(makeBase());
+  structure_ = new osg::Group;
+  structure_->addChild(makeBase());
   MeshBuilder mast;
   addMast(mast);
-  root_->addChild(solid(mast, kStructure));
-  root_->addChild(makeSlewingRing());
+  structure_->addChild(solid(mast, kStructure));
+  structure_->addChild(makeSlewingRing());
+  crane_->addChild(structure_);
 }
 
 void CraneScene::addMovingParts() {
   slewing_ = new osg::MatrixTransform;
-  slewing_->addChild(makeJibAssembly());
+  jib_ = makeJibAssembly();
+  slewing_->addChild(jib_);
   trolley_ = new osg::MatrixTransform;
   trolley_->addChild(makeTrolley());
   slewing_->addChild(trolley_);
-  root_->addChild(slewing_);
+  crane_->addChild(slewing_);
   // The pendulum is placed in world coordinates (from CranePose), not under the trolley, so that
   // its transform is exactly the geometry of docs/model.md.
   cable_ = new osg::MatrixTransform;
@@ -424,7 +508,7 @@ void CraneScene::addMovingParts() {
   payload_->addChild(makePayload());
   shadow_ = new osg::MatrixTransform;
   shadow_->addChild(makeShadow());
-  for (osg::Node* node : {cable_.get(), payload_.get(), shadow_.get()}) root_->addChild(node);
+  for (osg::Node* node : {cable_.get(), payload_.get(), shadow_.get()}) crane_->addChild(node);
 }
 
 void CraneScene::addTarget() {
@@ -448,15 +532,109 @@ void CraneScene::addTrail() {
   root_->addChild(geode);
 }
 
+// What the coordinates mean: the floor axes θ is measured from, the sense of θ, and the
+// trolley's x along the jib (it turns with the jib).
+void CraneScene::addLabels() {
+  TextStyle x_style, y_style, plain;
+  x_style.text = kAxisX * 0.8f;
+  x_style.text.a() = 1.0f;
+  y_style.text = kAxisY * 0.8f;
+  y_style.text.a() = 1.0f;
+  osg::ref_ptr<osg::Group> labels = new osg::Group;
+  labels->addChild(
+      makeSceneLabel(QStringLiteral("+x   θ = 0°"), osg::Vec3(0.62f, 0, 0.01f), x_style));
+  // Left of the +y axis's end: from the default camera that axis runs up the screen behind the
+  // mast, and a label on its end would sit on the mast.
+  labels->addChild(makeSceneLabel(QStringLiteral("+y"), osg::Vec3(-0.15f, 0.52f, 0.01f), y_style));
+  labels->addChild(makeSceneLabel(QStringLiteral("+θ"), osg::Vec3(0.25f, 0.25f, 0.01f), plain));
+  labels->setNodeMask(kLabelMask);
+  root_->addChild(labels);
+  osg::ref_ptr<osg::Node> trolley_x =
+      makeSceneLabel(QStringLiteral("trolley x"), osg::Vec3(kJibTip - 0.12f, 0, kJibTop + 0.05f));
+  trolley_x->setNodeMask(kLabelMask);
+  slewing_->addChild(trolley_x);
+}
+
+// A screen-space banner over the view, shown while stale.
+void CraneScene::addBanner() {
+  banner_camera_ = new osg::Camera;
+  banner_camera_->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
+  banner_camera_->setRenderOrder(osg::Camera::POST_RENDER);
+  banner_camera_->setClearMask(GL_DEPTH_BUFFER_BIT);
+  banner_camera_->setAllowEventFocus(false);
+  banner_camera_->setViewMatrix(osg::Matrixd::identity());
+  TextStyle style;
+  style.text = osg::Vec4(1, 1, 1, 1);
+  style.background = osg::Vec4(0.62f, 0.08f, 0.06f, 0.88f);
+  style.pixel_size = 17;
+  style.bold = true;
+  banner_ = new osg::MatrixTransform;
+  banner_->addChild(makeScreenText(
+      QStringLiteral("NO SIGNAL — the last measured pose, not the crane now"), style));
+  banner_camera_->addChild(banner_);
+  banner_camera_->setNodeMask(0u);
+  root_->addChild(banner_camera_);
+  setViewportSize(800, 600);
+}
+
+void CraneScene::measureRigidParts() {
+  structure_box_ = boundsOf(structure_);
+  jib_box_ = boundsOf(jib_);
+  // The trolley anywhere from the tower to the jib's tip.
+  for (const double x : {0.0, static_cast<double>(kJibTip)}) {
+    trolley_->setMatrix(osg::Matrixd::translate(x, 0.0, 0.0));
+    jib_box_.expandBy(boundsOf(trolley_));
+  }
+}
+
+std::vector<Eigen::Vector3d> CraneScene::framingPoints(double cable_length_m) const {
+  // The hook hanging straight at its lowest, anywhere under the jib, at the drawn size.
+  osg::BoundingBox local = jib_box_;
+  const double r = std::max(kPayloadRadius, kShadowRadius) * payload_size_;
+  const double bottom = kRail - cable_length_m + kPayloadBottom * payload_size_;
+  local.expandBy(
+      osg::Vec3(static_cast<float>(-r), static_cast<float>(-r), static_cast<float>(bottom)));
+  local.expandBy(osg::Vec3(static_cast<float>(kJibTip + r), static_cast<float>(r), kRail));
+  std::vector<Eigen::Vector3d> points;
+  for (int degrees = 0; degrees < 360; degrees += 5) {
+    const osg::Matrixd turn =
+        osg::Matrixd::rotate(degrees * std::numbers::pi / 180.0, osg::Vec3d(0, 0, 1));
+    osg::BoundingBox box = structure_box_;
+    for (unsigned int i = 0; i < 8; ++i) box.expandBy(local.corner(i) * turn);
+    addCorners(box, &points);
+  }
+  addCorners(targetBounds(), &points);
+  return points;
+}
+
+osg::BoundingBox CraneScene::craneBounds() const {
+  return boundsOf(crane_);
+}
+
+osg::BoundingBox CraneScene::targetBounds() const {
+  osg::BoundingBox box = boundsOf(target_floor_);
+  box.expandBy(boundsOf(target_ring_));
+  return box;
+}
+
 void CraneScene::setPose(const CranePose& pose) {
+  pose_ = pose;
   slewing_->setMatrix(toOsg(pose.jib_rotation, Eigen::Vector3d::Zero()));
   const double x = pose.jib_rotation.col(0).dot(pose.trolley);
   trolley_->setMatrix(osg::Matrixd::translate(x, 0.0, 0.0));
   const double length = (pose.payload - pose.trolley).norm();
   cable_->setMatrix(osg::Matrixd::scale(1.0, 1.0, length) *
                     toOsg(pose.payload_rotation, pose.trolley));
-  payload_->setMatrix(toOsg(pose.payload_rotation, pose.payload));
-  shadow_->setMatrix(osg::Matrixd::translate(pose.payload.x(), pose.payload.y(), 0.0015));
+  const double size = payload_size_;
+  payload_->setMatrix(osg::Matrixd::scale(size, size, size) *
+                      toOsg(pose.payload_rotation, pose.payload));
+  shadow_->setMatrix(osg::Matrixd::scale(size, size, 1.0) *
+                     osg::Matrixd::translate(pose.payload.x(), pose.payload.y(), 0.0015));
+}
+
+void CraneScene::setPayloadSize(double linear_scale) {
+  payload_size_ = linear_scale;
+  setPose(pose_);
 }
 
 void CraneScene::setTarget(const Eigen::Vector3d& resting_payload) {
@@ -472,16 +650,29 @@ void CraneScene::hideTarget() {
   target_ring_->setNodeMask(0u);
 }
 
+void CraneScene::setStale(bool stale) {
+  stale_ = stale;
+  crane_->setStateSet(stale ? stale_state_.get() : nullptr);
+  banner_camera_->setNodeMask(stale ? ~0u : 0u);
+}
+
+void CraneScene::setViewportSize(int width_px, int height_px) {
+  banner_camera_->setProjectionMatrixAsOrtho2D(0, std::max(1, width_px), 0, std::max(1, height_px));
+  // Centred, near the top edge.
+  banner_->setMatrix(osg::Matrixd::translate(width_px / 2.0, height_px - 28.0, 0.0));
+}
+
 void CraneScene::setTrail(const PayloadTrail& trail) {
   auto* vertices = static_cast<osg::Vec3Array*>(trail_->getVertexArray());
   auto* colours = static_cast<osg::Vec4Array*>(trail_->getColorArray());
   vertices->clear();
   colours->clear();
+  const osg::Vec4 colour = stale_ ? kStale : kPayload;
   for (const auto& sample : trail.samples()) {
     vertices->push_back(osg::Vec3(toOsg(sample.position)));
     // Fade quadratically: the last second or so stays clearly visible.
     const float fresh = static_cast<float>(1.0 - trail.ageFraction(sample));
-    colours->push_back(withAlpha(kPayload, 0.9f * fresh * fresh));
+    colours->push_back(withAlpha(colour, 0.9f * fresh * fresh));
   }
   vertices->dirty();
   colours->dirty();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <QCoreApplication>
 #include <QEvent>
@@ -20,6 +21,7 @@
 #include <osgGA/TrackballManipulator>
 #include <osgViewer/Viewer>
 
+#include "view3d/camera_fit.h"
 #include "view3d/crane_pose.h"
 #include "view3d/crane_scene.h"
 #include "view3d/frame_rate_counter.h"
@@ -31,6 +33,8 @@ namespace {
 
 constexpr double kFieldOfView_deg = 30.0;
 constexpr double kDefaultCableLength_m = 0.5;
+// Free space around the fitted default view, as a fraction of its half-width and half-height.
+constexpr double kHomeMargin = 0.06;
 // How long the mouse rests over the view before its tool tip shows (a QWindow gets no
 // QEvent::ToolTip, so the view shows the host widget's tool tip itself).
 constexpr int kToolTipDelay_ms = 700;
@@ -51,11 +55,22 @@ unsigned int osgButton(Qt::MouseButton button) {
 
 osg::ref_ptr<osgGA::TrackballManipulator> makeManipulator() {
   osg::ref_ptr<osgGA::TrackballManipulator> manipulator = new osgGA::TrackballManipulator;
-  const view3d::CameraHome home = view3d::CraneScene::home();
-  manipulator->setHomePosition(home.eye, home.center, home.up, false);
   // A lab tool should stay where the user left it: no spinning on after a quick drag.
   manipulator->setAllowThrow(false);
   return manipulator;
+}
+
+Eigen::Vector3d toEigen(const osg::Vec3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
+osg::Vec3d toOsg(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
+std::array<Eigen::Vector3d, 2> toArray(const osg::BoundingBox& box) {
+  if (!box.valid()) return {Eigen::Vector3d::Ones(), -Eigen::Vector3d::Ones()};
+  return {toEigen(box._min), toEigen(box._max)};
 }
 
 }  // namespace
@@ -76,6 +91,11 @@ struct CraneView3D::Impl {
   osg::ref_ptr<osgViewer::Viewer> viewer;
   osg::ref_ptr<osgViewer::GraphicsWindowEmbedded> window;
   bool manipulator_homed = false;
+  // The user has moved the camera since it was last homed: from then on the view no longer
+  // re-fits the default camera by itself (only resetView() does).
+  bool camera_moved = false;
+  bool home_dirty = false;  // what the default camera must show has changed
+  int viewport_w = 800, viewport_h = 600;
   QOpenGLContext* watched_context = nullptr;  // whose aboutToBeDestroyed tears the viewer down
 
   Vec4 q = Vec4::Zero();
@@ -83,6 +103,8 @@ struct CraneView3D::Impl {
   bool has_target = false;
   double target_x_m = 0.0;
   double target_theta_rad = 0.0;
+  bool stale = false;
+  double payload_mass_scale = 1.0;
   view3d::PayloadTrail trail;
   bool scene_dirty = true;
   bool render_posted = false;  // a renderNow() is queued
@@ -101,6 +123,8 @@ struct CraneView3D::Impl {
   void resize(int width_px, int height_px);
   void setProjection(int width_px, int height_px);
   void applyStateToScene();
+  void fitHome();
+  void goHome();
   void renderFrame();
   void renderNow();
   osgGA::EventQueue* eventQueue() const { return window ? window->getEventQueue() : nullptr; }
@@ -131,6 +155,7 @@ class CraneView3D::Impl::GlWindow final : public QOpenGLWindow {
 
   void mousePressEvent(QMouseEvent* event) override {
     hideToolTip();
+    impl_->camera_moved = true;
     const QPointF p = event->position() * devicePixelRatio();
     if (auto* queue = impl_->eventQueue()) {
       queue->mouseButtonPress(static_cast<float>(p.x()), static_cast<float>(p.y()),
@@ -162,6 +187,7 @@ class CraneView3D::Impl::GlWindow final : public QOpenGLWindow {
     const int delta = event->angleDelta().y();
     auto* queue = impl_->eventQueue();
     if (queue == nullptr || delta == 0) return;
+    impl_->camera_moved = true;
     queue->mouseScroll(delta > 0 ? osgGA::GUIEventAdapter::SCROLL_UP
                                  : osgGA::GUIEventAdapter::SCROLL_DOWN);
   }
@@ -197,6 +223,8 @@ void CraneView3D::Impl::createViewer(int width_px, int height_px) {
   viewer->getCamera()->setClearColor(view3d::CraneScene::background());
   setProjection(width_px, height_px);
   viewer->setSceneData(scene.root());
+  applyStateToScene();
+  fitHome();
   // Home the camera only the first time; later viewers inherit the user's view.
   viewer->setCameraManipulator(manipulator, !manipulator_homed);
   manipulator_homed = true;
@@ -204,10 +232,31 @@ void CraneView3D::Impl::createViewer(int width_px, int height_px) {
 }
 
 void CraneView3D::Impl::setProjection(int width_px, int height_px) {
+  viewport_w = std::max(1, width_px);
+  viewport_h = std::max(1, height_px);
   osg::Camera* camera = viewer->getCamera();
   camera->setViewport(0, 0, width_px, height_px);
-  const double aspect = static_cast<double>(width_px) / std::max(1, height_px);
+  const double aspect = static_cast<double>(viewport_w) / viewport_h;
   camera->setProjectionMatrixAsPerspective(kFieldOfView_deg, aspect, 0.05, 50.0);
+  scene.setViewportSize(viewport_w, viewport_h);
+}
+
+// The default camera for what the scene must show now, in the viewport's aspect ratio.
+void CraneView3D::Impl::fitHome() {
+  const std::vector<Eigen::Vector3d> points = scene.framingPoints(cable_length_m);
+  const view3d::CameraFit fit = view3d::fitCamera(
+      points, toEigen(view3d::CraneScene::homeViewDirection()),
+      toEigen(view3d::CraneScene::homeUp()), kFieldOfView_deg * std::numbers::pi / 180.0,
+      static_cast<double>(viewport_w) / viewport_h, kHomeMargin,
+      toEigen(view3d::CraneScene::homePivot()));
+  manipulator->setHomePosition(toOsg(fit.eye), toOsg(fit.center), toOsg(fit.up), false);
+  home_dirty = false;
+}
+
+void CraneView3D::Impl::goHome() {
+  fitHome();
+  manipulator->home(0.0);
+  camera_moved = false;
 }
 
 void CraneView3D::Impl::resize(int width_px, int height_px) {
@@ -215,10 +264,13 @@ void CraneView3D::Impl::resize(int width_px, int height_px) {
   window->resized(0, 0, width_px, height_px);
   window->getEventQueue()->windowResize(0, 0, width_px, height_px);
   setProjection(width_px, height_px);
+  home_dirty = true;  // a new aspect ratio
 }
 
 void CraneView3D::Impl::applyStateToScene() {
   if (!scene_dirty) return;
+  scene.setPayloadSize(std::cbrt(payload_mass_scale));  // volume follows the mass
+  scene.setStale(stale);
   scene.setPose(view3d::cranePose(q, cable_length_m));
   if (has_target) {
     scene.setTarget(view3d::restingPayloadPosition(target_x_m, target_theta_rad, cable_length_m));
@@ -254,6 +306,8 @@ void CraneView3D::Impl::resizeGL(int w, int h) {
 
 void CraneView3D::Impl::renderFrame() {
   applyStateToScene();
+  // Until the user takes the camera, the view keeps to its default camera.
+  if (home_dirty && !camera_moved) goHome();
   // The window surface's framebuffer (0 on X11), bound by OSG after render-to-texture passes.
   window->setDefaultFboId(gl_window->defaultFramebufferObject());
   viewer->frame();
@@ -345,23 +399,47 @@ void CraneView3D::setCraneState(const Vec4& q, double time_s) {
   impl_->scene_dirty = true;
 }
 
+void CraneView3D::setStale(bool stale) {
+  if (stale == impl_->stale) return;
+  impl_->stale = stale;
+  impl_->scene_dirty = true;
+}
+
+bool CraneView3D::isStale() const {
+  return impl_->stale;
+}
+
+void CraneView3D::setPayloadMassScale(double scale) {
+  if (!(scale > 0.0) || !std::isfinite(scale)) return;
+  impl_->payload_mass_scale = scale;
+  impl_->scene_dirty = true;
+  impl_->home_dirty = true;
+}
+
+double CraneView3D::payloadMassScale() const {
+  return impl_->payload_mass_scale;
+}
+
 void CraneView3D::setTarget(double x_d_m, double theta_d_rad) {
   if (!std::isfinite(x_d_m) || !std::isfinite(theta_d_rad)) return;
   impl_->has_target = true;
   impl_->target_x_m = x_d_m;
   impl_->target_theta_rad = theta_d_rad;
   impl_->scene_dirty = true;
+  impl_->home_dirty = true;
 }
 
 void CraneView3D::clearTarget() {
   impl_->has_target = false;
   impl_->scene_dirty = true;
+  impl_->home_dirty = true;
 }
 
 void CraneView3D::setCableLength(double L_m) {
   if (!(L_m > 0.0) || !std::isfinite(L_m)) return;
   impl_->cable_length_m = L_m;
   impl_->scene_dirty = true;
+  impl_->home_dirty = true;
 }
 
 void CraneView3D::setTrailSeconds(double seconds) {
@@ -432,6 +510,28 @@ QOpenGLWindow* CraneView3D::renderWindow() const {
   return impl_->gl_window;
 }
 
+std::optional<QPointF> CraneView3D::projectToView(const Eigen::Vector3d& world) const {
+  if (!impl_->viewer) return std::nullopt;
+  const osg::Camera* camera = impl_->viewer->getCamera();
+  // The manipulator's matrix, not the camera's: the camera takes it only at the next frame.
+  const osg::Matrixd view = impl_->manipulator->getInverseMatrix();
+  const osg::Vec3d p = toOsg(world);
+  if ((p * view).z() >= 0.0) return std::nullopt;  // OSG's eye looks down its −z
+  const osg::Vec3d window =
+      p * view * camera->getProjectionMatrix() * camera->getViewport()->computeWindowMatrix();
+  return QPointF(window.x(), impl_->viewport_h - window.y());  // GL's window y runs up
+}
+
+std::array<Eigen::Vector3d, 2> CraneView3D::craneBounds() const {
+  impl_->applyStateToScene();
+  return toArray(impl_->scene.craneBounds());
+}
+
+std::array<Eigen::Vector3d, 2> CraneView3D::targetBounds() const {
+  impl_->applyStateToScene();
+  return toArray(impl_->scene.targetBounds());
+}
+
 void CraneView3D::update() {
   requestRender();
 }
@@ -456,7 +556,8 @@ QSize CraneView3D::minimumSizeHint() const {
 }
 
 void CraneView3D::resetView() {
-  impl_->manipulator->home(0.0);
+  impl_->applyStateToScene();
+  impl_->goHome();
   requestRender();
 }
 

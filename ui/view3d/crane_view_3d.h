@@ -1,10 +1,13 @@
 #pragma once
 // CraneView3D: the 3-D view of the tower crane (OpenSceneGraph in a native QOpenGLWindow).
 //
-// The main window feeds it the latest sample at frame rate (setCraneState); the view places the
-// jib, trolley, cable and payload exactly as in docs/model.md, draws the payload's recent trail
-// and a marker at the target. Orbit with the left mouse button, pan with the middle one, zoom
-// with the right one or the wheel; resetView() returns to the default camera.
+// The main window feeds it the latest measured sample at frame rate (setCraneState); the view
+// places the jib, trolley, cable and payload exactly as in docs/model.md, draws the payload's
+// recent trail and a marker at the target. When the samples stop being measured (a lost link),
+// setStale(true) keeps the crane at its last measured pose and draws it grey and translucent
+// under a "NO SIGNAL" banner. Orbit with the left mouse button, pan with the middle one, zoom
+// with the right one or the wheel; resetView() returns to the default camera, which shows the
+// whole crane at any θ and the target marker.
 //
 // CraneView3D is a plain QWidget hosting a QOpenGLWindow through QWidget::createWindowContainer:
 // GL draws only the view's own pixels, and the rest of the top-level window stays on Qt's
@@ -17,9 +20,12 @@
 //
 // OpenSceneGraph stays behind the pimpl: including this header costs Qt Widgets and Eigen/Core,
 // not <osgViewer/Viewer>.
+#include <array>
 #include <memory>
+#include <optional>
 
 #include <QImage>
+#include <QPointF>
 #include <QWidget>
 
 #include "dynamics/types.h"
@@ -42,10 +48,21 @@ class CraneView3D : public QWidget {
   /// (on llvmpipe 4 samples cost ~3x the CPU time per frame of none).
   static void installDefaultSurfaceFormat(int samples = 4);
 
-  /// The latest sample: q = [x (m), θ (rad), α (rad), β (rad)] at time_s (s, the sample's own
-  /// clock). Also extends the payload trail; a time earlier than the previous one restarts it.
-  /// Non-finite states are ignored (the previous pose stays).
+  /// The latest measured sample: q = [x (m), θ (rad), α (rad), β (rad)] at time_s (s, the
+  /// sample's own clock). Also extends the payload trail; a time earlier than the previous one
+  /// restarts it. Non-finite states are ignored (the previous pose stays). Pass only measured
+  /// samples (TelemetrySample::fresh): the view draws what it is given as the crane's pose.
   void setCraneState(const Vec4& q, double time_s);
+  /// Stale (no measured sample any more): the crane stays at the last pose given, drawn grey
+  /// and translucent with its trail, under a "NO SIGNAL" banner. It only changes the look; the
+  /// next setCraneState still moves the crane.
+  void setStale(bool stale);
+  bool isStale() const;
+  /// The payload's mass as a multiple of the nominal one (the simulator's mass switch). The
+  /// drawn payload's volume follows it: its size scales by the cube root. Ignored unless
+  /// positive and finite; default 1.
+  void setPayloadMassScale(double scale);
+  double payloadMassScale() const;
   /// The target of the trolley (x_d in m, θ_d in rad); the marker sits at the payload's resting
   /// position under it. Hidden until first set.
   void setTarget(double x_d_m, double theta_d_rad);
@@ -67,6 +84,13 @@ class CraneView3D : public QWidget {
   QImage grabFramebuffer();
   /// The native GL window that shows the scene and receives the mouse (for tests and tools).
   QOpenGLWindow* renderWindow() const;
+  /// For tests and tools: where a world point (m) appears with the current camera, in device
+  /// pixels from the top left of the view; empty behind the camera or before the first frame.
+  std::optional<QPointF> projectToView(const Eigen::Vector3d& world) const;
+  /// For tests and tools: the world-frame bounds (m) of the crane as drawn now, and of the
+  /// target marker, as {min, max}; min > max when there is nothing (a hidden target).
+  std::array<Eigen::Vector3d, 2> craneBounds() const;
+  std::array<Eigen::Vector3d, 2> targetBounds() const;
 
   /// Renders a frame of the GL window at the next turn of the event loop (coalesced: several
   /// calls before it renders give one frame). Hides QWidget::update(), which would repaint only
@@ -80,7 +104,10 @@ class CraneView3D : public QWidget {
   QSize minimumSizeHint() const override;
 
  public slots:
-  /// Back to the default camera.
+  /// Back to the default camera: the closest view from the default direction that shows the
+  /// whole crane at any θ (with the hook at its lowest) and the target marker, in the view's
+  /// current aspect ratio. Until the user moves the camera the view keeps to it by itself
+  /// (resizes, a new target, cable length or payload size).
   void resetView();
   /// Same as update(): schedules a frame of the GL window.
   void requestRender();
