@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <QApplication>
 #include <QCheckBox>
+#include <QDockWidget>
 #include <QLabel>
 #include <QPushButton>
 #include <QSettings>
@@ -87,6 +88,24 @@ TEST(MainWindowStatus, ResetClearsTheLatchedUntilResetMessage) {
   waitForStatusTick();
   emit window.runControls()->resetRequested();
   EXPECT_FALSE(window.statusBar()->currentMessage().contains("latched until Reset"));
+}
+
+TEST(MainWindowStatus, TheCraneDockKeepsItsWidthOnDisconnect) {
+  test::FakeRuntimeLink link;
+  link.connectSerial("/dev/pts/9", nullptr);
+  link.loop_status.period.max_us = 123456;  // long status lines
+  link.loop_status.overruns = 98765;
+  MainWindowOptions o = offscreen();
+  MainWindow window(link, PresetIo{}, o);
+  window.resize(1700, 950);  // wide: the docks are side by side
+  window.show();
+  waitForStatusTick();
+  QDockWidget* crane = window.findChild<QDockWidget*>("craneDock");
+  ASSERT_NE(crane, nullptr);
+  const int connected_width = crane->width();
+  link.disconnect();
+  waitForStatusTick();
+  EXPECT_EQ(crane->width(), connected_width) << "the buttons must not jump";
 }
 
 TEST(MainWindowStart, BackendSerialStartsConnectedToThatPort) {

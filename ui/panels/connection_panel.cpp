@@ -55,6 +55,8 @@ ConnectionPanel::ConnectionPanel(QWidget* parent) : QWidget(parent) {
   backend_->setTextFormat(Qt::PlainText);  // a serial path is shown as typed
   counters_ = new QLabel;
   timing_ = new QLabel;
+  // Wrapped: a longer status line must not widen the dock (nor a shorter one narrow it).
+  for (QLabel* l : {backend_, counters_, timing_}) l->setWordWrap(true);
   counters_->setToolTip(tr("Sensor frames received / lost / repeated / corrupted (serial link)"));
   timing_->setToolTip(tr("Loop period p50 / p99 / max and overruns of the 1 kHz loop"));
   form->addWidget(simulator_);

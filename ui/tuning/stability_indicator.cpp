@@ -204,7 +204,7 @@ QString StabilityIndicator::layerHtml() const {
     const double worst = std::max(h.axis[0].count_force / h.axis[0].drive_limit,
                                   h.axis[1].count_force / h.axis[1].drive_limit);
     const QString share =
-        worst < 0.01 ? QString("< 1") : QString::number(std::lround(100.0 * worst));
+        worst < 0.01 ? QString("&lt; 1") : QString::number(std::lround(100.0 * worst));  // HTML
     return tr("✔ The %1 ms loop holds the layer ε = %2: gain margin x %3, θ %4 (≥ %5); one "
               "encoder count moves the force by %6 % of a drive at most.")
         .arg(periodText(), number(loop_.epsilon), marginText(h.axis[0].gain_margin),

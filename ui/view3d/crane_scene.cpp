@@ -569,8 +569,10 @@ void CraneScene::addBanner() {
   style.pixel_size = 17;
   style.bold = true;
   banner_ = new osg::MatrixTransform;
-  banner_->addChild(makeScreenText(
-      QStringLiteral("NO SIGNAL — the last measured pose, not the crane now"), style));
+  const osg::ref_ptr<osg::Geode> banner_text = makeScreenText(
+      QStringLiteral("NO SIGNAL — the last measured pose, not the crane now"), style);
+  banner_width_px_ = banner_text->getBoundingBox().xMax() - banner_text->getBoundingBox().xMin();
+  banner_->addChild(banner_text);
   banner_camera_->addChild(banner_);
   banner_camera_->setNodeMask(0u);
   root_->addChild(banner_camera_);
@@ -658,8 +660,11 @@ void CraneScene::setStale(bool stale) {
 
 void CraneScene::setViewportSize(int width_px, int height_px) {
   banner_camera_->setProjectionMatrixAsOrtho2D(0, std::max(1, width_px), 0, std::max(1, height_px));
-  // Centred, near the top edge.
-  banner_->setMatrix(osg::Matrixd::translate(width_px / 2.0, height_px - 28.0, 0.0));
+  // Centred, near the top edge, and shrunk to fit a narrow view (a laptop screen).
+  const double fit = banner_width_px_ > 0 ? (width_px - 16.0) / banner_width_px_ : 1.0;
+  const double scale = std::clamp(fit, 0.3, 1.0);
+  banner_->setMatrix(osg::Matrixd::scale(scale, scale, 1.0) *
+                     osg::Matrixd::translate(width_px / 2.0, height_px - 28.0, 0.0));
 }
 
 void CraneScene::setTrail(const PayloadTrail& trail) {

@@ -79,6 +79,7 @@ class CraneScene {
   osg::ref_ptr<osg::StateSet> stale_state_;
   osg::ref_ptr<osg::Camera> banner_camera_;
   osg::ref_ptr<osg::MatrixTransform> banner_;
+  double banner_width_px_ = 0.0;  ///< the banner text at scale 1
 
   CranePose pose_;
   bool stale_ = false;
