@@ -261,16 +261,21 @@ void RuntimeSession::pushPayload(Coord axis, double delta_rad_per_s) {
   if (simulator_) simulator_->requestSwingImpulse(axis, delta_rad_per_s);
 }
 
-bool RuntimeSession::resetSimulatedCrane(std::string* error) {
+bool RuntimeSession::simulatorMayRestart(std::string* error) const {
   if (!simulator_) {
     if (error) *error = "not connected to the simulator";
     return false;
   }
   const LoopState s = loop_->status().state;
   if (s == LoopState::kRunning || s == LoopState::kStopping) {
-    if (error) *error = "stop the run first";
+    if (error) *error = "stop the run first: the simulator restarts";
     return false;
   }
+  return true;
+}
+
+bool RuntimeSession::resetSimulatedCrane(std::string* error) {
+  if (!simulatorMayRestart(error)) return false;
   const ui::SimulatorOptions options = simulator_options_;
   disconnect();  // keeps the simulated state as the next start: replaced just below
   config_.simulator_initial = simulatorStart();
@@ -278,15 +283,7 @@ bool RuntimeSession::resetSimulatedCrane(std::string* error) {
 }
 
 bool RuntimeSession::setSimulatorOptions(const ui::SimulatorOptions& options, std::string* error) {
-  if (!simulator_) {
-    if (error) *error = "not connected to the simulator";
-    return false;
-  }
-  const LoopState s = loop_->status().state;
-  if (s == LoopState::kRunning || s == LoopState::kStopping) {
-    if (error) *error = "stop the run first: the simulator restarts with the new switches";
-    return false;
-  }
+  if (!simulatorMayRestart(error)) return false;
   return connectSimulator(options, error);  // continues from the current simulated state
 }
 

@@ -96,6 +96,8 @@ class RuntimeSession final : public ui::RuntimeLink {
   bool beginRecording(std::string* error);
   void finishRecording(const char* why);
   void watchRecorder();
+  /// The simulator restarts for new switches or a reset: only when connected to it and idle.
+  bool simulatorMayRestart(std::string* error) const;
   void trackRunEnd(const std::vector<TelemetrySample>& fresh);
 
   SessionConfig config_;
