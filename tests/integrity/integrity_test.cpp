@@ -23,6 +23,7 @@
 #include <QTest>
 
 #include "../ui/fake_runtime_link.h"
+#include "../ui/offscreen_window.h"
 #include "config/gains_json.h"
 #include "config/json_file.h"
 #include "main_window.h"
@@ -176,14 +177,6 @@ TEST(RunRecorder, ASideFileThatCannotBeReplacedAtTheEndKeepsTheOneOfTheStart) {
 namespace ui {
 namespace {
 
-MainWindowOptions offscreen() {
-  MainWindowOptions o;
-  o.with_3d_view = false;
-  o.connect_simulator = false;
-  o.restore_settings = false;
-  return o;
-}
-
 /// A folder path that no process can create: its parent is a regular file (root too).
 std::string uncreatableFolder(const QTemporaryDir& dir) {
   const std::string file = dir.filePath("a-file").toStdString();
@@ -198,7 +191,7 @@ TEST(RecordingBanner, AnUnwritableFolderRefusesMoveUntilTheOperatorChooses) {
   app::RuntimeSession session(config);
   std::string error;
   ASSERT_TRUE(session.connectSimulator({}, &error)) << error;
-  MainWindow window(session, PresetIo{}, offscreen());
+  MainWindow window(session, PresetIo{}, test::offscreenWindow());
   window.show();
   RecordingBanner* banner = window.recordingBanner();
   ASSERT_TRUE(banner->showingCannotRecord()) << "said at start-up, before any Move";
@@ -223,7 +216,7 @@ TEST(RecordingBanner, AnUnwritableFolderRefusesMoveUntilTheOperatorChooses) {
 
 TEST(RecordingBanner, AWriteFailureDuringARunStaysUntilAcknowledged) {
   test::FakeRuntimeLink link;
-  MainWindow window(link, PresetIo{}, offscreen());
+  MainWindow window(link, PresetIo{}, test::offscreenWindow());
   window.show();
   link.recording_failure = "cannot write '/r.csv': No space left on device; stopped after 9 rows";
   QTRY_VERIFY_WITH_TIMEOUT(window.recordingBanner()->showingFailure(), 1000);
@@ -247,7 +240,7 @@ class SettingsFile : public ::testing::Test {
   }
   void TearDown() override { QFile::remove(path_); }
   MainWindowOptions restoring() const {
-    MainWindowOptions o = offscreen();
+    MainWindowOptions o = test::offscreenWindow();
     o.restore_settings = true;
     return o;
   }
@@ -298,7 +291,7 @@ TEST(MainWindowClose, TheEmergencyStopWorksWhileTheWindowCloses) {
   app::RuntimeSession session(config);
   std::string error;
   ASSERT_TRUE(session.connectSimulator({}, &error)) << error;
-  MainWindow window(session, PresetIo{}, offscreen());
+  MainWindow window(session, PresetIo{}, test::offscreenWindow());
   window.show();
   QApplication::setActiveWindow(&window);
   window.tuningPanel()->requestMove();

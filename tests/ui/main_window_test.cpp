@@ -16,6 +16,7 @@
 
 #include "fake_runtime_link.h"
 #include "main_window.h"
+#include "offscreen_window.h"
 #include "panels/run_controls.h"
 #include "panels/simulator_panel.h"
 #include "runtime/safety_supervisor.h"
@@ -23,14 +24,6 @@
 
 namespace cranelab::ui {
 namespace {
-
-MainWindowOptions offscreen() {
-  MainWindowOptions o;
-  o.with_3d_view = false;
-  o.connect_simulator = false;
-  o.restore_settings = false;
-  return o;
-}
 
 /// Waits for the 5 Hz status tick to show what the fake link reports now.
 void waitForStatusTick() {
@@ -40,7 +33,7 @@ void waitForStatusTick() {
 TEST(MainWindowStatus, TheHeldIndicatorShowsWhileATravelLimitCutsTheDuty) {
   test::FakeRuntimeLink link;
   link.connectSimulator({}, nullptr);
-  MainWindow window(link, PresetIo{}, offscreen());
+  MainWindow window(link, PresetIo{}, test::offscreenWindow());
   window.show();
   QLabel* held = window.runControls()->heldIndicator();
   waitForStatusTick();
@@ -59,7 +52,7 @@ TEST(MainWindowStatus, TheHeldIndicatorShowsWhileATravelLimitCutsTheDuty) {
 TEST(MainWindowStatus, SimulatorSwitchesAreGreyedWhileRunningAndTheCraneCanBeReset) {
   test::FakeRuntimeLink link;
   link.connectSimulator({}, nullptr);
-  MainWindow window(link, PresetIo{}, offscreen());
+  MainWindow window(link, PresetIo{}, test::offscreenWindow());
   window.show();
   auto* friction = window.simulatorPanel()->findChild<QCheckBox*>("friction");
   ASSERT_NE(friction, nullptr);
@@ -80,7 +73,7 @@ TEST(MainWindowStatus, SimulatorSwitchesAreGreyedWhileRunningAndTheCraneCanBeRes
 TEST(MainWindowStatus, ResetClearsTheLatchedUntilResetMessage) {
   test::FakeRuntimeLink link;
   link.connectSimulator({}, nullptr);
-  MainWindow window(link, PresetIo{}, offscreen());
+  MainWindow window(link, PresetIo{}, test::offscreenWindow());
   window.show();
   window.emergencyStop();
   EXPECT_TRUE(window.statusBar()->currentMessage().contains("latched until Reset"));
@@ -95,7 +88,7 @@ TEST(MainWindowStatus, TheCraneDockKeepsItsWidthOnDisconnect) {
   link.connectSerial("/dev/pts/9", nullptr);
   link.loop_status.period.max_us = 123456;  // long status lines
   link.loop_status.overruns = 98765;
-  MainWindowOptions o = offscreen();
+  MainWindowOptions o = test::offscreenWindow();
   MainWindow window(link, PresetIo{}, o);
   window.resize(1700, 950);  // wide: the docks are side by side
   window.show();
@@ -110,7 +103,7 @@ TEST(MainWindowStatus, TheCraneDockKeepsItsWidthOnDisconnect) {
 
 TEST(MainWindowStart, BackendSerialStartsConnectedToThatPort) {
   test::FakeRuntimeLink link;
-  MainWindowOptions o = offscreen();
+  MainWindowOptions o = test::offscreenWindow();
   o.start_backend = MainWindowOptions::StartBackend::kSerial;
   o.serial_port = "/dev/ttyACM7";
   MainWindow window(link, PresetIo{}, o);
@@ -120,7 +113,7 @@ TEST(MainWindowStart, BackendSerialStartsConnectedToThatPort) {
 
 TEST(MainWindowStart, BackendSimStartsOnTheSimulatorEvenIfSerialWasLastUsed) {
   test::FakeRuntimeLink link;
-  MainWindowOptions o = offscreen();
+  MainWindowOptions o = test::offscreenWindow();
   o.connect_simulator = true;
   o.start_backend = MainWindowOptions::StartBackend::kSimulator;
   MainWindow window(link, PresetIo{}, o);
@@ -130,7 +123,7 @@ TEST(MainWindowStart, BackendSimStartsOnTheSimulatorEvenIfSerialWasLastUsed) {
 
 TEST(MainWindowFiles, OpeningTheRecordingsFolderWithoutAFileManagerSaysSo) {
   test::FakeRuntimeLink link;
-  MainWindow window(link, PresetIo{}, offscreen());
+  MainWindow window(link, PresetIo{}, test::offscreenWindow());
   window.show();
   QAction* open = nullptr;
   for (QAction* a : window.findChildren<QAction*>())
@@ -144,7 +137,7 @@ TEST(MainWindowFiles, OpeningTheRecordingsFolderWithoutAFileManagerSaysSo) {
 
 TEST(MainWindowSettings, TheCentreSplitterIsKeptAcrossRestarts) {
   QFile::remove(settingsFilePath());
-  MainWindowOptions o = offscreen();
+  MainWindowOptions o = test::offscreenWindow();
   o.restore_settings = true;
   QList<int> sizes;
   {

@@ -22,6 +22,7 @@
 #include "config/json_file.h"
 #include "fake_runtime_link.h"
 #include "main_window.h"
+#include "offscreen_window.h"
 #include "panels/run_controls.h"
 #include "panels/simulator_panel.h"
 #include "plots/live_plot_panel.h"
@@ -51,14 +52,6 @@ PresetIo filePresets() {
     return true;
   };
   return io;
-}
-
-MainWindowOptions offscreenOptions() {
-  MainWindowOptions o;
-  o.with_3d_view = false;
-  o.connect_simulator = false;
-  o.restore_settings = false;
-  return o;
 }
 
 TEST(MinMaxDecimator, KeepsEveryColumnsExtremesInOrder) {
@@ -128,7 +121,7 @@ TEST(PixelSimplifier, KeepsASpikeAndTheNoiseEnvelope) {
 
 TEST(SimulatorPanel, ARefusedSwitchShowsWhatThePlantStillRunsWith) {
   test::FakeRuntimeLink link;
-  MainWindow window(link, filePresets(), offscreenOptions());
+  MainWindow window(link, filePresets(), test::offscreenWindow());
   std::string error;
   link.connectSimulator({}, &error);
   QCheckBox* friction = window.simulatorPanel()->findChild<QCheckBox*>("friction");
@@ -144,7 +137,7 @@ TEST(SimulatorPanel, ARefusedSwitchShowsWhatThePlantStillRunsWith) {
 
 TEST(TuningPanel, AKnobChangeReachesTheRuntimeParameters) {
   test::FakeRuntimeLink link;
-  MainWindow window(link, filePresets(), offscreenOptions());
+  MainWindow window(link, filePresets(), test::offscreenWindow());
   const int before = link.parameter_writes;
   window.tuningPanel()->knob(0, 0)->spinBox()->setValue(5.5);  // lambda1 x
   EXPECT_GT(link.parameter_writes, before);
@@ -207,7 +200,7 @@ TEST(StabilityIndicator, FlagsTheFailingGainSet) {
 
 TEST(MainWindow, EscapeAndSpaceTriggerTheEmergencyStop) {
   test::FakeRuntimeLink link;
-  MainWindow window(link, filePresets(), offscreenOptions());
+  MainWindow window(link, filePresets(), test::offscreenWindow());
   window.show();
   QApplication::setActiveWindow(&window);
   window.runControls()->setFocus();  // a neutral widget (the start button is disabled here)
@@ -240,7 +233,7 @@ TEST(MainWindow, EmergencyStopAndCloseLeaveThePwmAtZero) {
   app::SessionConfig config;
   config.recording_folder = dir.path().toStdString();
   app::RuntimeSession session(config);
-  MainWindow window(session, filePresets(), offscreenOptions());
+  MainWindow window(session, filePresets(), test::offscreenWindow());
   std::string error;
   ASSERT_TRUE(session.connectSimulator({}, &error)) << error;
   window.tuningPanel()->requestMove();  // starts the run towards the shipped targets
