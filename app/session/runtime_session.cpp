@@ -117,6 +117,9 @@ bool RuntimeSession::start(std::string* why_not) {
     if (why_not) *why_not = "not connected";
     return false;
   }
+  // A recording that failed is closed before the next run (the drives are off now): the new
+  // run gets a file of its own instead of continuing one that drops every row.
+  if (recorder_.active() && recorder_.failed()) finishRecording("write failed");
   if (config_.auto_record && recording_enabled_ && !recorder_.active()) {
     std::string error;
     if (!beginRecording(&error)) {
@@ -173,10 +176,11 @@ std::size_t RuntimeSession::drainTelemetry(std::vector<TelemetrySample>* out) {
 }
 
 void RuntimeSession::watchRecorder() {
-  if (!recorder_.active() || !recorder_.failed()) return;
-  // The writer stopped at its last whole row: close the file and complete the side file
-  // now; the next run starts a new recording.
-  finishRecording("write failed");
+  if (!recorder_.active() || failure_reported_ || !recorder_.failed()) return;
+  // The writer stopped at its last whole row and drops what comes. Said now, once; the file
+  // is closed when the run ends as usual, not here: closing joins the writer and syncs the
+  // side file, which on a failing disk could hold this (GUI) thread while the crane moves.
+  failure_reported_ = true;
   recording_failure_ = recorder_.failure();
 }
 
@@ -220,6 +224,7 @@ bool RuntimeSession::beginRecording(std::string* error) {
   next_recording_.clear();
   last_recording_ = path;
   idle_samples_since_run_ = 0;
+  failure_reported_ = false;
   return true;  // an earlier failure stays until the operator acknowledges it
 }
 
@@ -244,7 +249,7 @@ std::string RuntimeSession::recordingFolderProblem() const {
 void RuntimeSession::finishRecording(const char* why) {
   if (!recorder_.active()) return;
   const LoopStatus s = status();
-  const bool ok = recorder_.finish({{"end", why},
+  const bool ok = recorder_.finish({{"end", recorder_.failed() ? "write failed" : why},
                                     {"final_state", loopStateName(s.state)},
                                     {"fault", faultMessage(s.fault)},
                                     {"loop_period_p99_us", s.period.p99_us},

@@ -115,6 +115,7 @@ class RuntimeSession final : public ui::RuntimeLink {
   LoopStatus last_status_;            ///< of the last loop, after disconnect() (after the ramp)
   bool recording_enabled_ = true;
   std::string recording_failure_;  ///< sticky until acknowledged
+  bool failure_reported_ = false;  ///< the current recording's failure was said
 };
 
 }  // namespace cranelab::app
