@@ -14,6 +14,7 @@ add_library(cranelab_app STATIC
   config/resource_paths.cpp
   gui/drawing_ab_benchmark.cpp
   gui/gui_app.cpp
+  gui/preset_io.cpp
   output/atomic_file.cpp
   output/report_json.cpp
   output/row_file.cpp

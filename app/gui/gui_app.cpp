@@ -16,6 +16,7 @@
 #include "config/json_file.h"
 #include "config/resource_paths.h"
 #include "gui/drawing_ab_benchmark.h"
+#include "gui/preset_io.h"
 #include "main_window.h"
 #include "output/atomic_file.h"
 #include "session/runtime_session.h"
@@ -42,32 +43,6 @@ struct GuiOptions {
   cli::BackendUri backend;
   bool backend_given = false;
 };
-
-ui::PresetIo presetIo() {
-  ui::PresetIo io;
-  io.load = [](const QString& path, ui::Preset* out, QString* error) {
-    try {
-      const config::GainsFile f = config::loadGainsFile(path.toStdString());
-      static_cast<SlidingGains&>(*out) = f.gains;
-      out->controller = f.controller;
-      out->epsilon = f.epsilon;
-      return true;
-    } catch (const config::ConfigError& e) {
-      *error = QString::fromStdString(e.message);
-      return false;
-    }
-  };
-  io.save = [](const QString& path, const ui::Preset& p, QString* error) {
-    try {
-      config::saveGainsFile(path.toStdString(), {p, p.controller, p.epsilon});
-      return true;
-    } catch (const config::ConfigError& e) {
-      *error = QString::fromStdString(e.message);
-      return false;
-    }
-  };
-  return io;
-}
 
 /// Saves the screenshot; false, with a message naming the file, if it cannot be written.
 bool saveScreenshot(const QImage& shot, const std::string& path) {
@@ -175,7 +150,7 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
                                              : ui::MainWindowOptions::StartBackend::kSimulator;
     options.serial_port = QString::fromStdString(o.backend.serial_path);
   }
-  ui::MainWindow window(session, presetIo(), options);
+  ui::MainWindow window(session, filePresetIo(), options);
   // Load…/Save… of presets open in the shipped gain sets (build tree or /usr/share/cranelab).
   if (const std::string gains = config::shippedFile("gains"); !gains.empty())
     window.tuningPanel()->setPresetFolder(QString::fromStdString(gains));

@@ -22,6 +22,7 @@
 
 #include "config/gains_json.h"
 #include "config/json_file.h"
+#include "gui/preset_io.h"
 #include "protocol/encoder_scale.h"
 #include "runtime/loop_config.h"
 #include "sim/sensor_model.h"
@@ -35,30 +36,9 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 constexpr int kLambda1 = 0, kLambda2 = 1, kAlpha = 3, kK = 4;
 
+/// The program's own preset files.
 PresetIo filePresets() {
-  PresetIo io;
-  io.load = [](const QString& path, Preset* out, QString* error) {
-    try {
-      const config::GainsFile f = config::loadGainsFile(path.toStdString());
-      static_cast<SlidingGains&>(*out) = f.gains;
-      out->controller = f.controller;
-      out->epsilon = f.epsilon;
-      return true;
-    } catch (const config::ConfigError& e) {
-      *error = QString::fromStdString(e.message);
-      return false;
-    }
-  };
-  io.save = [](const QString& path, const Preset& p, QString* error) {
-    try {
-      config::saveGainsFile(path.toStdString(), {p, p.controller, p.epsilon});
-      return true;
-    } catch (const config::ConfigError& e) {
-      *error = QString::fromStdString(e.message);
-      return false;
-    }
-  };
-  return io;
+  return gui::filePresetIo();
 }
 
 QString shipped(const char* name) {

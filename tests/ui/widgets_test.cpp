@@ -21,6 +21,7 @@
 #include "config/gains_json.h"
 #include "config/json_file.h"
 #include "fake_runtime_link.h"
+#include "gui/preset_io.h"
 #include "main_window.h"
 #include "offscreen_window.h"
 #include "panels/run_controls.h"
@@ -36,22 +37,9 @@
 namespace cranelab::ui {
 namespace {
 
+/// The program's own preset files.
 PresetIo filePresets() {
-  PresetIo io;
-  io.load = [](const QString& path, SlidingGains* g, QString* error) {
-    try {
-      *g = config::loadGains(path.toStdString());
-      return true;
-    } catch (const config::ConfigError& e) {
-      *error = QString::fromStdString(e.message);
-      return false;
-    }
-  };
-  io.save = [](const QString& path, const SlidingGains& g, QString*) {
-    config::saveGains(path.toStdString(), g);
-    return true;
-  };
-  return io;
+  return gui::filePresetIo();
 }
 
 TEST(MinMaxDecimator, KeepsEveryColumnsExtremesInOrder) {
