@@ -1,7 +1,15 @@
-# Entry points and wiring. cranelab_app holds everything but main() so tests can call it.
+# Entry points and wiring.
+#   cranelab_cli   everything the headless commands need (Qt Core; no widgets, no OSG)
+#   cranelab_app   cranelab_cli plus the GUI; tests link it to call any of it
+#   cranelab       main(): the headless commands; `cranelab gui` executes cranelab-gui
+#   cranelab-gui   the operator window (installed in libexec: not a command of its own)
+# Why two executables: linking Qt Widgets, Charts and OpenSceneGraph into the one that runs
+# `simulate` cost every command ~25 ms of dynamic linking before main() (a fifth of
+# `simulate --duration 300`); exec() keeps the process, its signals and its exit status.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Widgets)
+include(GNUInstallDirs)
 
-add_library(cranelab_app STATIC
+add_library(cranelab_cli STATIC
   cli/argument_parser.cpp
   cli/command_dispatch.cpp
   cli/compare_command.cpp
@@ -14,9 +22,6 @@ add_library(cranelab_app STATIC
   config/gains_json.cpp
   config/parameters_json.cpp
   config/resource_paths.cpp
-  gui/drawing_ab_benchmark.cpp
-  gui/gui_app.cpp
-  gui/preset_io.cpp
   output/atomic_file.cpp
   output/report_json.cpp
   output/row_file.cpp
@@ -26,10 +31,29 @@ add_library(cranelab_app STATIC
   session/session_simulator_controls.cpp
   signals/stop_signals.cpp
 )
-target_include_directories(cranelab_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cranelab_app PUBLIC cranelab_core cranelab_runtime cranelab_ui cranelab_ui_view3d
-                                          cranelab_hal_factory Qt6::Core Qt6::Widgets)
+target_include_directories(cranelab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cranelab_cli PUBLIC cranelab_core cranelab_runtime cranelab_hal_factory
+                                          cranelab_ui_runtime_link Qt6::Core)
+target_compile_definitions(cranelab_cli PRIVATE CRANELAB_VERSION="${PROJECT_VERSION}")
+add_library(cranelab_app STATIC
+  gui/drawing_ab_benchmark.cpp
+  gui/gui_app.cpp
+  gui/preset_io.cpp
+)
+target_link_libraries(cranelab_app PUBLIC cranelab_cli cranelab_ui cranelab_ui_view3d Qt6::Widgets)
 target_compile_definitions(cranelab_app PRIVATE CRANELAB_VERSION="${PROJECT_VERSION}")
 
-add_executable(cranelab main.cpp)
-target_link_libraries(cranelab PRIVATE cranelab_app)
+add_executable(cranelab-gui gui/gui_main.cpp)
+target_link_libraries(cranelab-gui PRIVATE cranelab_app)
+
+# Where `cranelab gui` finds cranelab-gui: next to cranelab (the build tree), else
+# bin/<this>/cranelab-gui (installed: /usr/bin/../libexec/cranelab/cranelab-gui).
+set(CRANELAB_GUI_LIBEXEC_DIR ${CMAKE_INSTALL_LIBEXECDIR}/cranelab)
+set(CRANELAB_GUI_LIBEXEC_DIR ${CRANELAB_GUI_LIBEXEC_DIR} PARENT_SCOPE)
+file(RELATIVE_PATH gui_from_bindir ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_PREFIX}/${CRANELAB_GUI_LIBEXEC_DIR})
+
+add_executable(cranelab main.cpp gui/gui_launcher.cpp)
+target_link_libraries(cranelab PRIVATE cranelab_cli)
+target_compile_definitions(cranelab PRIVATE CRANELAB_GUI_FROM_BINDIR="${gui_from_bindir}")
+add_dependencies(cranelab cranelab-gui)

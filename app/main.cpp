@@ -1,5 +1,6 @@
-// cranelab: the single executable. With no arguments it opens the operator GUI on the
-// built-in simulator; subcommands run headless (simulate, run, params).
+// cranelab: the command. With no arguments it opens the operator GUI on the built-in
+// simulator (by executing cranelab-gui, app/gui/gui_launcher.h); subcommands run headless
+// (simulate, run, params, compare).
 #include <cerrno>
 #include <cstring>
 #include <iostream>
@@ -7,7 +8,7 @@
 #include <vector>
 
 #include "cli/command_dispatch.h"
-#include "gui/gui_app.h"
+#include "gui/gui_launcher.h"
 
 namespace {
 /// The GUI is the default command: `cranelab --no-3d` means `cranelab gui --no-3d`. Only
@@ -23,7 +24,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (isGuiCommand(args)) {
     if (!args.empty() && args[0] == "gui") args.erase(args.begin());
-    return cranelab::gui::runGui(argc > 0 ? 1 : 0, argv, args);
+    return cranelab::gui::execGui(args, std::cerr);
   }
   const int status = cranelab::cli::dispatch(args, std::cout, std::cerr);
   // `cranelab params > /dev/full`: a lost stdout is a failed write like any other.

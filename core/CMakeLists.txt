@@ -39,6 +39,11 @@ add_library(cranelab_core STATIC
 )
 target_include_directories(cranelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cranelab_core PUBLIC Eigen3::Eigen)
+# The numerics at -O3 in the optimised builds (RelWithDebInfo is -O2): 9 % fewer instructions
+# per simulated step (callgrind on tests/bench/simulate_bench). It changes no result:
+# without -ffast-math GCC keeps every floating-point operation and its order, and the
+# baseline x86-64 has no FMA to contract into (tests/bench/simulate_speed.sh compares CSVs).
+target_compile_options(cranelab_core PRIVATE $<$<CONFIG:RelWithDebInfo,Release>:-O3>)
 set_target_properties(cranelab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The real-time runtime (control loop, estimator, telemetry, safety): cranelab_runtime.

@@ -3,6 +3,7 @@
 # BUILD/cranelab_<version>_<arch>.deb. See docs/install.md.
 #
 #   bin/cranelab, bin/cranelab-emulator
+#   libexec/cranelab/cranelab-gui           (the window; `cranelab gui` executes it)
 #   share/cranelab/{params,gains,...}/...   (resources/ but its icons)
 #   share/applications/io.github.cranelab.CraneLab.desktop
 #   share/metainfo/io.github.cranelab.CraneLab.metainfo.xml
@@ -86,6 +87,8 @@ add_custom_target(cranelab_packaging_files ALL DEPENDS ${icon_outputs} ${man_pag
 
 # --- install rules ------------------------------------------------------------------------
 install(TARGETS cranelab cranelab-emulator RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The operator window, executed by `cranelab gui` (app/gui/gui_launcher.h), not a command.
+install(TARGETS cranelab-gui RUNTIME DESTINATION ${CRANELAB_GUI_LIBEXEC_DIR})
 foreach(rel IN LISTS CRANELAB_DATA_FILES)
   get_filename_component(subdir ${rel} DIRECTORY)
   install(FILES ${PROJECT_SOURCE_DIR}/resources/${rel}

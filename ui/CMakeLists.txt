@@ -5,6 +5,13 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/view3d/CMakeLists.txt)
   add_subdirectory(view3d)  # cranelab_ui_view3d: the OpenSceneGraph crane view
 endif()
 
+# The GUI's way into the runtime (session/runtime_link.h, session/simulator_controls.h):
+# interfaces only, implemented by app/session, which the headless `cranelab run` uses too,
+# so it is a target of its own that pulls in no widget library.
+add_library(cranelab_ui_runtime_link INTERFACE)
+target_include_directories(cranelab_ui_runtime_link INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cranelab_ui_runtime_link INTERFACE cranelab_runtime)
+
 add_library(cranelab_ui STATIC
   emergency_stop_keys.cpp
   main_window.cpp

@@ -19,7 +19,14 @@ bool inRange(const ParameterSpec& spec, int c, double v) {
 }
 
 std::string range(const ParameterSpec& spec, int c) {
-  return "[" + number(spec.minimum[c]) + ", " + number(spec.maximum[c]) + "]";
+  // Appended, not "[" + std::string&&: GCC 12 at -O3 warns (-Wrestrict) on the inlined
+  // insert of that operator+ (a false positive, GCC bug 105329).
+  std::string text = "[";
+  text += number(spec.minimum[c]);
+  text += ", ";
+  text += number(spec.maximum[c]);
+  text += "]";
+  return text;
 }
 
 }  // namespace

@@ -14,6 +14,9 @@ class PaperModel final : public PlantModel {
     return coriolis(q, qd, swingTrig(q));
   }
   RigidBodyTerms terms(const Vec4& q, const Vec4& qd) const override;
+  /// Rows alpha and beta without m11 (whose two cosines of 2 alpha, 2 beta cost as much as
+  /// the swing angles' sin and cos).
+  SwingRows swingRows(const Vec4& q, const Vec4& qd) const override;
   ModelKind kind() const override { return ModelKind::kPaper; }
 
  private:

@@ -20,11 +20,26 @@ struct SwingTrig {
 };
 SwingTrig swingTrig(const Vec4& q);
 
+/// cos(2 alpha) and cos(2 beta), which the paper's m11 is printed with.
+struct DoubleAngleCos {
+  double c2a, c2b;
+};
+DoubleAngleCos doubleAngleCos(const Vec4& q);
+
 /// M(q), C(q, q') and G(q) at one state.
 struct RigidBodyTerms {
   Mat4 M;
   Vec4 C;
   Vec4 G;
+};
+
+/// The swing rows (alpha, beta) of M, C and G. When both actuated axes are held at rest
+/// their rows of M q'' = rhs are replaced by q''_x = q''_theta = 0 (stiction.h), so q''
+/// needs only these rows: what a crane standing still costs per evaluation.
+struct SwingRows {
+  Eigen::Matrix<double, 2, 4> M;
+  Vec2 C;
+  Vec2 G;
 };
 
 /// Parses "paper" / "lagrange"; returns false on anything else.
@@ -49,6 +64,9 @@ class PlantModel {
   /// massMatrix(), coriolis() and gravity(): the same expressions on the same sin and cos
   /// (tests/core/rigid_body_terms_test.cpp), so a simulation's output does not change.
   virtual RigidBodyTerms terms(const Vec4& q, const Vec4& qd) const = 0;
+  /// Rows alpha and beta of terms(), bit for bit (tests/core/rigid_body_terms_test.cpp).
+  /// The default takes them from terms(); a model overrides it to skip the other rows.
+  virtual SwingRows swingRows(const Vec4& q, const Vec4& qd) const;
   /// Potential energy V(q) = -m2 g L cos(alpha) cos(beta).
   double potentialEnergy(const Vec4& q) const;
   virtual ModelKind kind() const = 0;

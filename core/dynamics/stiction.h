@@ -27,6 +27,12 @@ struct HeldDynamics {
 HeldDynamics heldForwardDynamics(const PlantModel& model, const Vec4& q, const Vec4& qd,
                                  const Vec2& u_a, const StuckAxes& stuck);
 
+/// heldForwardDynamics(...).qdd with both actuated axes held, from the swing rows only:
+/// their rows become q''_x = q''_theta = 0, so neither the input nor M's other rows matter.
+/// Bit for bit the same solve (tests/core/rigid_body_terms_test.cpp); the holding forces
+/// are not computed (the stages of a held step do not need them).
+Vec4 bothHeldAcceleration(const PlantModel& model, const Vec4& q, const Vec4& qd);
+
 /// Coulomb level mu of an actuated axis (0 = x, 1 = theta).
 double coulombLevel(const CraneParameters& p, int axis);
 

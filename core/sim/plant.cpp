@@ -16,6 +16,8 @@ Vec2 Plant::appliedForce(const HeldInput& in, const Vec2& qd_a) const {
 }
 
 Vec4 Plant::acceleration(const CraneState& x, const HeldInput& in, const StuckAxes& stuck) const {
+  // Both axes held: the input acts on the held rows only, which the constraint replaces.
+  if (stuck.held[0] && stuck.held[1]) return bothHeldAcceleration(*model_, x.q, x.qd);
   const Vec2 u = appliedForce(in, actuated(x.qd));
   if (!stuck.any())
     return forwardDynamics(*model_, x.q, x.qd, u, config_.friction != FrictionMode::kOff);

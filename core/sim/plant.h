@@ -66,6 +66,11 @@ class Plant {
                       Vec4* held_acceleration) const;
   /// Whether axis i is a candidate whatever the free step does: at rest at the start, or
   /// stopped within the step by the deceleration at the start (kStickSlip only).
+  /// Both actuated axes exactly at rest under kStickSlip: both are candidates to hold.
+  bool restsAtStart(const CraneState& start) const {
+    return config_.friction == FrictionMode::kStickSlip && start.qd[kX] == 0.0 &&
+           start.qd[kTheta] == 0.0;
+  }
   bool candidateFromTheStart(const CraneState& start, const Vec4& start_acceleration, int i,
                              double h) const;
 
@@ -97,9 +102,25 @@ Eigen::Matrix<double, N, 1> Plant::stepWith(const Eigen::Matrix<double, N, 1>& y
       return rates(tau, v, acceleration(state(v), in, stuck));
     };
   };
+  const auto unheld = derivative({});
+  // The held step: the held axes start at rest and stay there; stuckAxes' last check was
+  // this held plant at this state, so its q'' is the first stage.
+  auto held_step = [&](const StuckAxes& stuck, const Vec4& held_a0) {
+    VecN at_rest = y;
+    for (int i = 0; i < 2; ++i)
+      if (stuck.held[i]) at_rest[4 + i] = 0.0;
+    return rk4Step<N>(derivative(stuck), 0.0, at_rest, h, rates(0.0, at_rest, held_a0)).eval();
+  };
+  Vec4 held_a0;
+  // A crane at rest (most of a long run) is decided by the hold alone: both axes are
+  // candidates whatever the acceleration at the start, so the free step's first stage is
+  // evaluated only if neither holds. The same steps as below, one evaluation fewer.
+  if (restsAtStart(state(y))) {
+    const StuckAxes stuck = stuckAxes(state(y), Vec4::Zero(), nullptr, in, h, &held_a0);
+    return stuck.any() ? held_step(stuck, held_a0) : rk4Step<N>(unheld, 0.0, y, h).eval();
+  }
   // The free step's first stage holds the acceleration at the start, which stuckAxes needs
   // too: evaluated once (it was a fifth of a step's dynamics).
-  const auto unheld = derivative({});
   const VecN k1 = unheld(0.0, y);
   const Vec4 a0 = k1.template segment<4>(4);
   // When both axes are candidates from the start (a crane at rest), the free step decides
@@ -112,15 +133,10 @@ Eigen::Matrix<double, N, 1> Plant::stepWith(const Eigen::Matrix<double, N, 1>& y
     free_end = rk4Step<N>(unheld, 0.0, y, h, k1).eval();
     free_state = state(*free_end);
   }
-  Vec4 held_a0;
   const StuckAxes stuck =
       stuckAxes(state(y), a0, free_state ? &*free_state : nullptr, in, h, &held_a0);
   if (!stuck.any()) return free_end ? *free_end : rk4Step<N>(unheld, 0.0, y, h, k1).eval();
-  VecN at_rest = y;  // the held axes start the step at rest and stay there
-  for (int i = 0; i < 2; ++i)
-    if (stuck.held[i]) at_rest[4 + i] = 0.0;
-  // stuckAxes' last check was this held plant at this state: its q'' is the first stage.
-  return rk4Step<N>(derivative(stuck), 0.0, at_rest, h, rates(0.0, at_rest, held_a0)).eval();
+  return held_step(stuck, held_a0);
 }
 
 }  // namespace cranelab

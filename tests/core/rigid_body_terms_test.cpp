@@ -249,6 +249,36 @@ TEST_P(RigidBodyTermsTest, HeldForwardDynamicsEqualsTheEvaluationBeforeTheChange
   }
 }
 
+TEST_P(RigidBodyTermsTest, SwingRowsAreTheSwingRowsOfTermsBitForBit) {
+  const auto model = makePlantModel(GetParam(), CraneParameters{});
+  std::mt19937_64 rng(17);
+  for (int i = 0; i < 100000; ++i) {
+    const CraneState s = randomState(rng);
+    const SwingRows r = model->swingRows(s.q, s.qd);
+    const RigidBodyTerms t = model->terms(s.q, s.qd);
+    ASSERT_TRUE(sameBits(r.M, t.M.bottomRows<2>())) << "M, state " << i;
+    ASSERT_TRUE(sameBits(r.C, t.C.tail<2>())) << "C, state " << i;
+    ASSERT_TRUE(sameBits(r.G, t.G.tail<2>())) << "G, state " << i;
+  }
+}
+
+// A crane standing still: both axes held, q'' from the swing rows alone (the held step's
+// stages) equals the constrained solve of the whole system, and the input does not enter.
+TEST_P(RigidBodyTermsTest, BothHeldAccelerationEqualsTheConstrainedSolveBitForBit) {
+  const auto model = makePlantModel(GetParam(), CraneParameters{});
+  std::mt19937_64 rng(18);
+  std::uniform_real_distribution<double> force(-30.0, 30.0);
+  const StuckAxes both{{true, true}};
+  for (int i = 0; i < 100000; ++i) {
+    CraneState s = randomState(rng);
+    s.qd[kX] = s.qd[kTheta] = 0.0;
+    const Vec2 u(force(rng), force(rng));
+    ASSERT_TRUE(sameBits(bothHeldAcceleration(*model, s.q, s.qd),
+                         before::heldForwardDynamics(*model, s.q, s.qd, u, both).qdd))
+        << "state " << i;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(BothModels, RigidBodyTermsTest,
                          ::testing::Values(ModelKind::kPaper, ModelKind::kLagrange),
                          [](const auto& info) { return std::string(modelKindName(info.param)); });
@@ -271,6 +301,25 @@ TEST(SwingTrig, GlibcSincosEqualsSinAndCos) {
     sincos(x, &s, &c);
     ASSERT_EQ(bits(s), bits(separate_sin(x))) << x;
     ASSERT_EQ(bits(c), bits(separate_cos(x))) << x;
+  }
+}
+
+// swingTrig and doubleAngleCos remember their last angles (one state is evaluated several
+// times in a step); the memo must key on the bits: +0 and -0 compare equal but their sines
+// differ, and a NaN must give NaN, not the previous values.
+TEST(SwingTrig, TheMemoKeysOnTheAnglesBitsAndEqualsLibm) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double angles[] = {0.3, 0.3, 0.0, -0.0, 0.0, nan, 0.3, nan, -1.2, -1.2, 1e-300, -0.0};
+  for (int i = 0; i + 1 < static_cast<int>(std::size(angles)); ++i) {
+    const Vec4 q(0.1, 0.2, angles[i], angles[i + 1]);
+    const SwingTrig t = swingTrig(q);
+    const DoubleAngleCos c2 = doubleAngleCos(q);
+    EXPECT_EQ(bits(t.sa), bits(std::sin(q[kAlpha]))) << i;
+    EXPECT_EQ(bits(t.ca), bits(std::cos(q[kAlpha]))) << i;
+    EXPECT_EQ(bits(t.sb), bits(std::sin(q[kBeta]))) << i;
+    EXPECT_EQ(bits(t.cb), bits(std::cos(q[kBeta]))) << i;
+    EXPECT_EQ(bits(c2.c2a), bits(std::cos(2.0 * q[kAlpha]))) << i;
+    EXPECT_EQ(bits(c2.c2b), bits(std::cos(2.0 * q[kBeta]))) << i;
   }
 }
 

@@ -18,7 +18,7 @@ root=$dest/usr
 
 echo "== promised files"
 expect=(
-  bin/cranelab bin/cranelab-emulator
+  bin/cranelab bin/cranelab-emulator libexec/cranelab/cranelab-gui
   share/cranelab/params/inteco-tower-crane.json
   share/cranelab/gains/ismc-default.json share/cranelab/gains/smc-default.json
   share/applications/$app_id.desktop
@@ -35,7 +35,7 @@ mapfile -t expect < <(printf '%s\n' "${expect[@]}" | awk '!seen[$0]++')
 for f in "${expect[@]}"; do
   if [ -f "$root/$f" ] && [ -s "$root/$f" ]; then echo "  ok  /usr/$f"; else fail "missing or empty: /usr/$f"; fi
 done
-for f in bin/cranelab bin/cranelab-emulator; do [ -x "$root/$f" ] || fail "/usr/$f is not executable"; done
+for f in bin/cranelab bin/cranelab-emulator libexec/cranelab/cranelab-gui; do [ -x "$root/$f" ] || fail "/usr/$f is not executable"; done
 
 echo "== icon PNGs have their nominal size"
 for size in 16 32 48 64 128 256; do
@@ -77,6 +77,19 @@ ver=$("$root/bin/cranelab" --version) || fail "/usr/bin/cranelab --version exite
   fail "cranelab --version printed '$ver', expected 'cranelab $version'"
 "$root/bin/cranelab" simulate --duration 1 >/dev/null && echo "  ok  cranelab simulate --duration 1" ||
   fail "cranelab simulate --duration 1 failed"
+"$root/bin/cranelab" gui --help | grep -q '^usage: cranelab gui' &&
+  echo "  ok  cranelab gui --help (runs the installed libexec/cranelab/cranelab-gui)" ||
+  fail "cranelab gui --help did not run the installed cranelab-gui"
+# Without cranelab-gui beside it or in ../libexec/cranelab: a clear message and status 2.
+mkdir -p "$dest/lonely/bin" && cp "$root/bin/cranelab" "$dest/lonely/bin/"
+lonely_rc=0
+lonely_err=$("$dest/lonely/bin/cranelab" gui --quit-after 1 2>&1 >/dev/null) || lonely_rc=$?
+if [ $lonely_rc -eq 2 ] && grep -q 'cannot start the GUI program cranelab-gui' <<<"$lonely_err" &&
+   grep -q 'libexec/cranelab/cranelab-gui' <<<"$lonely_err"; then
+  echo "  ok  without cranelab-gui, cranelab gui names the paths it tried and exits 2"
+else
+  fail "cranelab gui without cranelab-gui exited $lonely_rc with: $lonely_err"
+fi
 "$root/bin/cranelab-emulator" --help | grep -q '^Usage: cranelab-emulator' &&
   echo "  ok  cranelab-emulator --help" || fail "cranelab-emulator --help"
 
@@ -84,6 +97,11 @@ echo "== an executable in /usr/bin finds /usr/share/cranelab (not the build tree
 cp "$lookup_test" "$root/bin/cranelab-resource-paths-test"
 CRANELAB_EXPECT_DATA_DIR=$root/share/cranelab "$root/bin/cranelab-resource-paths-test" \
   --gtest_filter='InstalledTree.*' --gtest_brief=1 || fail "the installed lookup did not find $root/share/cranelab"
+# cranelab-gui runs from libexec/cranelab: two levels below the prefix, not one.
+cp "$lookup_test" "$root/libexec/cranelab/cranelab-resource-paths-test"
+CRANELAB_EXPECT_DATA_DIR=$root/share/cranelab "$root/libexec/cranelab/cranelab-resource-paths-test" \
+  --gtest_filter='InstalledTree.*' --gtest_brief=1 ||
+  fail "an executable in libexec/cranelab did not find $root/share/cranelab"
 
 if [ $failures -ne 0 ]; then echo "$failures check(s) failed"; exit 1; fi
 echo "OK: the install tree has every promised file"
