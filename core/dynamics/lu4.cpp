@@ -57,7 +57,7 @@ Vec4 solveDense(const Mat4& a, const Vec4& b) {
 
 /// True when every entry outside the paper model's pattern (m00, m11, m13, m20, m22, m31,
 /// m33) is +0, as PaperModel::massMatrix leaves it.
-bool hasPaperPattern(const Mat4& a) {
+[[gnu::always_inline]] inline bool hasPaperPattern(const Mat4& a) {
   const std::uint64_t outside =
       std::bit_cast<std::uint64_t>(a(0, 1)) | std::bit_cast<std::uint64_t>(a(0, 2)) |
       std::bit_cast<std::uint64_t>(a(0, 3)) | std::bit_cast<std::uint64_t>(a(1, 0)) |
@@ -84,7 +84,7 @@ bool hasPaperPattern(const Mat4& a) {
 /// then +-0, and y - (+-0) = y for y != 0). When y2 or y0 is 0 the full expression is
 /// used; non-finite results fall back to solveDense. What this saves is latency, not
 /// work: the divisions no longer wait for each other (x0 and x2 for x3 and x1).
-bool solvePaperPattern(const Mat4& a, const Vec4& b, Vec4* out) {
+[[gnu::always_inline]] inline bool solvePaperPattern(const Mat4& a, const Vec4& b, Vec4* out) {
   const double m00 = a(0, 0), m11 = a(1, 1), m13 = a(1, 3), m20 = a(2, 0), m22 = a(2, 2),
                m31 = a(3, 1), m33 = a(3, 3);
   const bool finite = std::isfinite(m00) && std::isfinite(m11) && std::isfinite(m13) &&
@@ -116,6 +116,21 @@ bool solvePaperPattern(const Mat4& a, const Vec4& b, Vec4* out) {
 }  // namespace
 
 Vec4 solvePartialPivLu4(const Mat4& a, const Vec4& b) {
+  Vec4 x;
+  if (hasPaperPattern(a) && solvePaperPattern(a, b, &x)) return x;
+  return solveDense(a, b);
+}
+
+Vec4 solveWithActuatedRowsHeld(const Eigen::Matrix<double, 2, 4>& swing_rows,
+                               const Vec2& swing_rhs) {
+  Mat4 a;
+  a.row(0) << 1.0, 0.0, 0.0, 0.0;
+  a.row(1) << 0.0, 1.0, 0.0, 0.0;
+  a.bottomRows<2>() = swing_rows;
+  const Vec4 b(0.0, 0.0, swing_rhs[0], swing_rhs[1]);
+  // solvePartialPivLu4 itself, with both helpers inlined here: GCC folds what the constant
+  // rows make exact (x / 1.0 is x, 0.0 / 1.0 is +0, the pattern tests on them), which
+  // leaves a third of the work, and no operation on the other entries changes.
   Vec4 x;
   if (hasPaperPattern(a) && solvePaperPattern(a, b, &x)) return x;
   return solveDense(a, b);

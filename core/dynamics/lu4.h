@@ -12,4 +12,10 @@ namespace cranelab {
 /// x with A x = b, as A.partialPivLu().solve(b) gives it.
 Vec4 solvePartialPivLu4(const Mat4& a, const Vec4& b);
 
+/// solvePartialPivLu4 on the system of a crane whose actuated axes are both held: rows
+/// q''_x = 0 and q''_theta = 0 (unit rows, +0 right-hand side) above the swing rows. Same
+/// bits, less work for the paper model's pattern (stiction.h, bothHeldAcceleration).
+Vec4 solveWithActuatedRowsHeld(const Eigen::Matrix<double, 2, 4>& swing_rows,
+                               const Vec2& swing_rhs);
+
 }  // namespace cranelab

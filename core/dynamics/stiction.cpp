@@ -35,14 +35,10 @@ HeldDynamics heldForwardDynamics(const PlantModel& model, const Vec4& q, const V
 
 Vec4 bothHeldAcceleration(const PlantModel& model, const Vec4& q, const Vec4& qd) {
   const SwingRows r = model.swingRows(q, qd);
-  // heldForwardDynamics' constrained system, written row by row: unit rows (+0 elsewhere,
-  // as setZero leaves them) with a +0 right-hand side, then the swing rows of M q'' = rhs.
-  Mat4 constrained;
-  constrained.row(0) << 1.0, 0.0, 0.0, 0.0;
-  constrained.row(1) << 0.0, 1.0, 0.0, 0.0;
-  constrained.bottomRows<2>() = r.M;
+  // heldForwardDynamics' constrained system: unit rows (+0 elsewhere, as setZero leaves
+  // them) with a +0 right-hand side above the swing rows of M q'' = rhs (lu4.h).
   const Vec2 swing_rhs = -r.C - r.G - frictionForces(model.parameters(), qd).tail<2>();
-  return solvePartialPivLu4(constrained, Vec4(0.0, 0.0, swing_rhs[0], swing_rhs[1]));
+  return solveWithActuatedRowsHeld(r.M, swing_rhs);
 }
 
 double coulombLevel(const CraneParameters& p, int axis) {

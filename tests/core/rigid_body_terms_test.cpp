@@ -391,5 +391,29 @@ TEST(SolvePartialPivLu4, EqualsEigensPartialPivLuOnTheModelsMassMatrices) {
   }
 }
 
+// Both actuated axes held: the solve with the unit rows folded equals Eigen's on the whole
+// system, for the swing rows of every matrix shape above (the paper's pattern and not,
+// ties, zeros, non-finite entries) and zeros of either sign on the right.
+TEST(SolvePartialPivLu4, WithTheActuatedRowsHeldEqualsEigensOnTheWholeSystem) {
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<double> value(-10.0, 10.0);
+  std::uniform_int_distribution<int> entry(0, 3);
+  for (int i = 0; i < 700000; ++i) {
+    const Eigen::Matrix<double, 2, 4> swing = randomMatrix(rng, i % 7).bottomRows<2>();
+    Vec2 rhs(value(rng), value(rng));
+    if (i % 3 == 0) {
+      const int e = entry(rng);
+      if (e < 2) rhs[e] = e % 2 ? 0.0 : -0.0;
+    }
+    Mat4 a = Mat4::Zero();
+    a(0, 0) = a(1, 1) = 1.0;
+    a.bottomRows<2>() = swing;
+    const Vec4 b(0.0, 0.0, rhs[0], rhs[1]);
+    ASSERT_TRUE(sameBits(solveWithActuatedRowsHeld(swing, rhs), a.partialPivLu().solve(b)))
+        << "shape " << i % 7 << ", matrix\n"
+        << a << "\nb " << b.transpose();
+  }
+}
+
 }  // namespace
 }  // namespace cranelab
