@@ -1,5 +1,6 @@
 #include "control/reduced_dynamics.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/LU>
@@ -7,7 +8,11 @@
 namespace cranelab {
 
 bool isInvertible(const Mat2& m) {
-  const double scale = m.cwiseAbs().maxCoeff();
+  // The largest |entry| without Eigen's visitor (a tenth of the control law's time). With a
+  // NaN entry std::max may pass over it, but the determinant is then NaN and fails the
+  // comparison, so the answer is the same as cwiseAbs().maxCoeff()'s.
+  const double scale = std::max(std::max(std::abs(m(0, 0)), std::abs(m(1, 0))),
+                                std::max(std::abs(m(0, 1)), std::abs(m(1, 1))));
   return std::isfinite(scale) && scale > 0.0 && std::abs(m.determinant()) > 1e-12 * scale * scale;
 }
 

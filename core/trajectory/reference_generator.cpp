@@ -113,7 +113,9 @@ std::string_view validateTrajectoryConfig(const TrajectoryConfig& c) {
 }
 
 ReferenceGenerator::ReferenceGenerator(const TrajectoryConfig& config)
-    : config_(config), shaper_(InputShaper::design(config.shaper, config.swing)) {}
+    : config_(config),
+      shaper_(InputShaper::design(config.shaper, config.swing)),
+      plain_step_(config.kind == TrajectoryKind::kStep && shaper_.size() == 1) {}
 
 void ReferenceGenerator::plan(double t0, const Vec2& from, const Vec2& to) {
   t0_ = t0;
@@ -142,7 +144,7 @@ Reference ReferenceGenerator::unshapedAt(double tau) const {
   return r;
 }
 
-Reference ReferenceGenerator::at(double t) const {
+Reference ReferenceGenerator::trajectoryAt(double t) const {
   const double tau = t - t0_;
   if (shaper_.size() == 1) return unshapedAt(tau);
   // Past the last impulse every term holds the target: return it exactly, not a sum that

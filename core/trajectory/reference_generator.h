@@ -61,7 +61,11 @@ class ReferenceGenerator {
   /// A new move from `from` at time t0 to `to` (every axis starts at rest).
   void plan(double t0, const Vec2& from, const Vec2& to);
   /// The reference at time t (before t0: at rest at `from`; after the end: at `to`).
-  Reference at(double t) const;
+  /// Inline for the paper's set-point (an unshaped step), which a step evaluates five times.
+  Reference at(double t) const {
+    if (plain_step_) return Reference::hold(t - t0_ >= 0.0 ? to_ : from_);
+    return trajectoryAt(t);
+  }
   const Vec2& target() const { return to_; }
   /// When the reference has reached the target and stays there.
   double endTime() const;
@@ -69,6 +73,8 @@ class ReferenceGenerator {
   const InputShaper& shaper() const { return shaper_; }
 
  private:
+  /// at() for an S-curve or a shaped reference.
+  Reference trajectoryAt(double t) const;
   /// The unshaped trajectory at time tau after t0.
   Reference unshapedAt(double tau) const;
   /// How long the unshaped trajectory lasts (0 for a step).
@@ -77,6 +83,7 @@ class ReferenceGenerator {
   TrajectoryConfig config_;
   InputShaper shaper_;
   std::array<SCurveProfile, 2> axes_{};  // S-curve per axis (unused for a step)
+  bool plain_step_ = true;               ///< a step without shaping: at() is unshapedAt(t - t0)
   double t0_ = 0.0;
   Vec2 from_ = Vec2::Zero();
   Vec2 to_ = Vec2::Zero();

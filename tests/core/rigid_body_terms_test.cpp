@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/LU>
 
+#include "control/reduced_dynamics.h"
 #include "dynamics/forward_dynamics.h"
 #include "dynamics/friction.h"
 #include "dynamics/lagrange_model.h"
@@ -413,6 +414,37 @@ TEST(SolvePartialPivLu4, WithTheActuatedRowsHeldEqualsEigensOnTheWholeSystem) {
         << "shape " << i % 7 << ", matrix\n"
         << a << "\nb " << b.transpose();
   }
+}
+
+// isInvertible finds the largest |entry| without Eigen's visitor; its answer must be that
+// of the formula it replaced on every matrix, NaN and infinite entries included.
+TEST(IsInvertible, AnswersAsTheEigenFormulaItReplaced) {
+  const auto before = [](const Mat2& m) {
+    const double scale = m.cwiseAbs().maxCoeff();
+    return std::isfinite(scale) && scale > 0.0 && std::abs(m.determinant()) > 1e-12 * scale * scale;
+  };
+  std::mt19937_64 rng(20);
+  std::uniform_real_distribution<double> value(-10.0, 10.0);
+  std::uniform_int_distribution<int> kind(0, 9);
+  const double special[] = {0.0,
+                            -0.0,
+                            std::numeric_limits<double>::infinity(),
+                            -std::numeric_limits<double>::infinity(),
+                            std::numeric_limits<double>::quiet_NaN(),
+                            1e-300,
+                            1e300};
+  int singular = 0;
+  for (int i = 0; i < 500000; ++i) {
+    Mat2 m;
+    for (double& v : m.reshaped()) {
+      const int k = kind(rng);
+      v = k < static_cast<int>(std::size(special)) && i % 2 ? special[k] : value(rng);
+    }
+    if (i % 5 == 0) m.row(1) = 2.0 * m.row(0);  // singular
+    singular += before(m) ? 0 : 1;
+    ASSERT_EQ(isInvertible(m), before(m)) << m;
+  }
+  EXPECT_GT(singular, 100000);  // both answers were exercised
 }
 
 }  // namespace
