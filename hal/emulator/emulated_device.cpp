@@ -40,7 +40,11 @@ void EmulatedDevice::onHello(const protocol::HelloFrame& hello, std::uint64_t no
   ack.device_id = config_.device_id;
   ack.setFirmwareText(config_.firmware);
   replies->push_back(ack);
-  // A (re)handshake restarts the stream and stops the drives until a command.
+  // A (re)handshake restarts the stream and stops the drives until a command. The trip
+  // it causes sends no Fault WatchdogExpired (the host asked for it; a Fault arriving
+  // just after the HelloAck would stop the new host's run). The last applied command
+  // sequence is forgotten: the next command is applied whatever its number (a host that
+  // restarts counts from anywhere, usually from 0 again).
   linked_ = hello.protocol_version == config_.protocol_version;
   sensor_sequence_ = 0;
   tripped_ = true;
@@ -58,7 +62,7 @@ void EmulatedDevice::onCommand(const protocol::CommandFrame& command, std::uint6
   const std::uint64_t lost_before = commands_.lost();
   if (commands_.accept(command.sequence) == protocol::SequenceVerdict::kRepeated) {
     ++counters_.commands_repeated;
-    return;
+    return;  // not applied, and it does not feed the watchdog
   }
   counters_.commands_lost += commands_.lost() - lost_before;
   ++counters_.commands_applied;
@@ -91,10 +95,17 @@ void EmulatedDevice::runWatchdog(std::uint64_t now_us, std::vector<protocol::Fra
 
 std::optional<protocol::SensorDataFrame> EmulatedDevice::tick(
     std::uint64_t now_us, double dt_s, std::vector<protocol::Frame>* replies) {
-  // The watchdog counts executed ticks of at most 1 ms: a firmware's timer does not
-  // stall, but this emulator's process may (a descheduled VM), and then the host was
-  // stalled too; counting wall time would trip the watchdog for a silence nobody caused.
-  since_command_us_ += std::min<std::uint64_t>(static_cast<std::uint64_t>(dt_s * 1e6 + 0.5), 1000);
+  if (config_.watchdog_clock == WatchdogClock::kWall) {
+    // Wall time on the device, as a firmware's timer measures it (docs/serial-protocol.md
+    // 7). A command read after this tick's time was taken counts as just now.
+    since_command_us_ = now_us > last_command_us_ ? now_us - last_command_us_ : 0;
+  } else {
+    // Executed ticks of at most 1 ms: a firmware's timer does not stall, but this
+    // emulator's process may (a descheduled VM), and then the host was usually stalled
+    // too; wall time would trip the watchdog for a silence nobody caused.
+    since_command_us_ +=
+        std::min<std::uint64_t>(static_cast<std::uint64_t>(dt_s * 1e6 + 0.5), 1000);
+  }
   runWatchdog(now_us, replies);
   // Latch the encoders at the start of the tick, then let the crane move.
   protocol::SensorDataFrame frame;

@@ -19,12 +19,24 @@
 
 namespace cranelab::emulator {
 
+/// What the command watchdog measures (cranelab-emulator --watchdog).
+enum class WatchdogClock {
+  /// Executed device ticks, each counted as at most 1 ms (the default): a stall of the
+  /// emulator process itself (on one machine the host usually stalls with it) does not
+  /// trip it.
+  kTicks,
+  /// Device wall time since the last applied command, as the protocol specifies and a
+  /// firmware's timer measures it: any gap of the command stream trips it, whoever stalled.
+  kWall,
+};
+
 struct DeviceConfig {
   SimulatedCraneConfig crane;  ///< the crane behind the device (its defaults: core/sim)
   std::uint16_t protocol_version = protocol::kProtocolVersion;
   std::uint32_t device_id = 0x454D5501u;  // "\x01UME": emulator, unit 1
   std::string firmware = "cranelab-emulator 0.1.0";
   std::uint64_t watchdog_us = 50000;
+  WatchdogClock watchdog_clock = WatchdogClock::kTicks;
 };
 
 struct DeviceCounters {
@@ -78,7 +90,7 @@ class EmulatedDevice {
   bool linked_ = false;
   bool tripped_ = true;  // PWM zero until the first command
   std::uint64_t last_command_us_ = 0;
-  std::uint64_t since_command_us_ = 0;  ///< executed device time since the last command
+  std::uint64_t since_command_us_ = 0;  ///< device time since the last applied command
   std::uint32_t sensor_sequence_ = 0;
   protocol::LinkStatistics commands_;
   std::array<std::optional<std::uint64_t>, 8> last_fault_us_{};

@@ -21,6 +21,7 @@ DeviceConfig deviceConfig(const EmulatorOptions& options) {
   config.crane.model = options.model;
   config.crane.initial.q[kX] = options.x0_m;
   config.watchdog_us = static_cast<std::uint64_t>(options.watchdog_ms) * 1000;
+  config.watchdog_clock = options.watchdog_wall ? WatchdogClock::kWall : WatchdogClock::kTicks;
   if (options.protocol_version != 0) config.protocol_version = options.protocol_version;
   if (options.firmware_text) config.firmware = *options.firmware_text;
   return config;
@@ -209,10 +210,13 @@ std::string EmulatorLoop::summaryJson(ExitReason reason) const {
      << ",\"commands_applied\":" << d.commands_applied << ",\"commands_lost\":" << d.commands_lost
      << ",\"commands_repeated\":" << d.commands_repeated << ",\"heartbeats\":" << d.heartbeats
      << ",\"heartbeats_echoed\":" << d.heartbeats_echoed
-     << ",\"host_frames_received\":" << rx.frames << ",\"host_frames_corrupted\":" << rx.corrupted
+     << ",\"host_frames_received\":" << rx.frames
+     << ",\"host_frames_corrupted\":" << rx.corruptedFrames()
+     << ",\"host_frames_unknown_type\":" << rx.unknown_types
      << ",\"watchdog_trips\":" << d.watchdog_trips << ",\"faults_sent\":" << d.faults_sent
      << ",\"overruns\":" << counters_.overruns << ",\"max_late_us\":" << counters_.max_late_us
-     << ",\"realtime\":" << (realtime_ ? "true" : "false");
+     << ",\"realtime\":" << (realtime_ ? "true" : "false") << ",\"watchdog\":\""
+     << (options_.watchdog_wall ? "wall" : "ticks") << "\"";
   if (disconnect_ns_ != 0) os << ",\"disconnect_monotonic_ns\":" << disconnect_ns_;
   os << "}";
   return os.str();

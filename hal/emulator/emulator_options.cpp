@@ -57,6 +57,12 @@ const std::map<std::string_view, OptionSpec>& specs() {
         [](auto v, auto* o) {
           return parseInt(v, &o->watchdog_ms) && o->watchdog_ms >= 1 && o->watchdog_ms <= 10000;
         }}},
+      {"--watchdog",
+       {"'ticks' or 'wall'",
+        [](auto v, auto* o) {
+          o->watchdog_wall = v == "wall";
+          return v == "wall" || v == "ticks";
+        }}},
       {"--disconnect-after",
        {"a positive number of seconds",
         [](auto v, auto* o) { return positiveSeconds(v, &o->disconnect_after_s); }}},
@@ -155,6 +161,10 @@ pty's slave path as the first line of stdout, and one JSON line of frame counts 
                              (a firmware CRC bug, a wrong baud rate: no valid frame)
   --garbage-only             the same from the start: not even the HelloAck is valid
   --watchdog-ms N            the command watchdog, ms (default 50, as the protocol says)
+  --watchdog ticks|wall      what the watchdog measures: 'ticks' (default) counts executed
+                             1 ms ticks, so a stall of the emulator process does not trip
+                             it; 'wall' is the device's wall time since the last applied
+                             command, as the protocol says and a firmware measures it
   --duration S               exit after S seconds (default: run until SIGINT/SIGTERM)
   --seed N                   seed of the fault injection (default 1)
   --x0 M                     initial trolley position in metres (default 0)

@@ -16,7 +16,8 @@ struct EncoderScale {
 
   /// Counts [x, theta, alpha, beta] to [m, rad, rad, rad].
   std::array<double, 4> toSi(const std::array<std::int32_t, 4>& counts) const;
-  /// [m, rad, rad, rad] to the nearest counts, saturated to the i32 range.
+  /// [m, rad, rad, rad] to the nearest counts (ties away from zero, as std::round), saturated
+  /// to the i32 range; NaN to 0. Angles are not wrapped: theta is multi-turn.
   std::array<std::int32_t, 4> toCounts(const std::array<double, 4>& si) const;
   /// One count of each axis in [m, rad, rad, rad].
   std::array<double, 4> countSize() const;

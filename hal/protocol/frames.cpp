@@ -180,6 +180,24 @@ Frame parse(std::uint8_t type, Reader& r) {
 
 }  // namespace
 
+const char* faultCodeName(FaultCode code) {
+  switch (code) {
+    case FaultCode::kWatchdogExpired:
+      return "WatchdogExpired";
+    case FaultCode::kVersionMismatch:
+      return "VersionMismatch";
+    case FaultCode::kUnknownFrameType:
+      return "UnknownFrameType";
+    case FaultCode::kCommandBeforeHandshake:
+      return "CommandBeforeHandshake";
+    case FaultCode::kAmplifierFault:
+      return "AmplifierFault";
+    case FaultCode::kEncoderFault:
+      return "EncoderFault";
+  }
+  return nullptr;
+}
+
 std::string_view HelloAckFrame::firmwareText() const {
   const auto end = std::find(firmware.begin(), firmware.end(), '\0');
   return {firmware.data(), static_cast<std::size_t>(end - firmware.begin())};

@@ -33,7 +33,8 @@ struct HelloFrame {
   friend bool operator==(const HelloFrame&, const HelloFrame&) = default;
 };
 
-/// Bytes of the firmware text in HelloAckFrame: UTF-8, NUL-padded.
+/// Bytes of the firmware text in HelloAckFrame: printable ASCII (0x20..0x7E), NUL-padded.
+/// A host escapes anything else before showing it (printable_text.h).
 inline constexpr std::size_t kFirmwareTextSize = 32;
 
 struct HelloAckFrame {
@@ -48,12 +49,17 @@ struct HelloAckFrame {
   friend bool operator==(const HelloAckFrame&, const HelloAckFrame&) = default;
 };
 
+/// The flag bits protocol version 1 defines (bits 0-5, the SensorFlag bits of
+/// core/runtime/hardware_interface.h). Bits 6-31 are reserved: a device sends them as
+/// zero and a host ignores them (docs/serial-protocol.md 4.3).
+inline constexpr std::uint32_t kDefinedSensorFlags = 0x3Fu;
+
 struct SensorDataFrame {
   std::uint32_t sequence = 0;        ///< +1 per frame, wraps; restarts at 0 after a HelloAck
   std::uint64_t device_time_us = 0;  ///< device clock at sampling
   std::array<std::int32_t, 4>
       counts{};             ///< encoder counts [x, theta, alpha, beta] (encoder_scale.h)
-  std::uint32_t flags = 0;  ///< cranelab::SensorFlag bits
+  std::uint32_t flags = 0;  ///< cranelab::SensorFlag bits; the others are reserved (zero)
   friend bool operator==(const SensorDataFrame&, const SensorDataFrame&) = default;
 };
 
@@ -70,9 +76,10 @@ struct HeartbeatFrame {
 };
 
 enum class FaultCode : std::uint16_t {
-  kWatchdogExpired = 1,   ///< no command for 50 ms: PWM zeroed; detail = last command sequence
-  kVersionMismatch = 2,   ///< Hello had another version; detail = the host's version
-  kUnknownFrameType = 3,  ///< valid CRC, unknown type; detail = the type byte
+  kWatchdogExpired = 1,         ///< no command for 50 ms: PWM zeroed; detail = sequence of the last
+                                ///< command applied since the last Hello
+  kVersionMismatch = 2,         ///< Hello had another version; detail = the host's version
+  kUnknownFrameType = 3,        ///< valid CRC, unknown type; detail = the type byte
   kCommandBeforeHandshake = 4,  ///< command ignored; detail = its sequence
   kAmplifierFault = 5,          ///< drive amplifier fault; detail = device specific
   kEncoderFault = 6,            ///< encoder signal lost; detail = axis index 0..3
@@ -83,6 +90,10 @@ struct FaultFrame {
   std::uint32_t detail = 0;
   friend bool operator==(const FaultFrame&, const FaultFrame&) = default;
 };
+
+/// The name of a fault code as the protocol document writes it ("WatchdogExpired"), or
+/// nullptr for a code version 1 does not define (a Fault frame may carry any u16).
+const char* faultCodeName(FaultCode code);
 
 using Frame = std::variant<HelloFrame, HelloAckFrame, SensorDataFrame, CommandFrame, HeartbeatFrame,
                            FaultFrame>;

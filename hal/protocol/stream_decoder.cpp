@@ -28,7 +28,8 @@ bool StreamDecoder::finishFrame(Frame* out) {
   reset();
   if (error != DecodeError::kNone) {
     reject(error);
-    stats_.invalid_bytes += frame_bytes;
+    (error == DecodeError::kUnknownType ? stats_.unknown_type_bytes : stats_.invalid_bytes) +=
+        frame_bytes;
     return false;
   }
   ++stats_.frames;
@@ -46,7 +47,7 @@ DecodeError StreamDecoder::decodeBuffered(Frame* out) {
 }
 
 void StreamDecoder::reject(DecodeError error) {
-  ++stats_.corrupted;
+  ++stats_.rejected;
   if (error == DecodeError::kCrc) ++stats_.crc_errors;
   if (error == DecodeError::kUnknownType) ++stats_.unknown_types;
   if (error == DecodeError::kCobs || error == DecodeError::kLength) ++stats_.framing_errors;

@@ -13,21 +13,31 @@
 namespace cranelab::protocol {
 
 struct DecoderStats {
-  std::uint64_t frames = 0;     ///< valid frames decoded
-  std::uint64_t corrupted = 0;  ///< rejected frames of every kind below
+  std::uint64_t frames = 0;  ///< valid frames decoded
+  /// Rejected frames of every kind below, unknown types included. The protocol's
+  /// "corrupted" count (docs/serial-protocol.md 8) is corruptedFrames(), which leaves the
+  /// frames of an unknown type (valid CRC) out.
+  std::uint64_t rejected = 0;
   std::uint64_t crc_errors = 0;
   std::uint64_t framing_errors = 0;    ///< COBS errors, wrong lengths, overlong frames
   std::uint64_t unknown_types = 0;     ///< valid CRC but unknown type (newer peer?)
   std::uint8_t last_unknown_type = 0;  ///< the type byte of the last of those
   std::uint64_t bytes = 0;             ///< every byte consumed
   std::uint64_t frame_bytes = 0;       ///< bytes of valid frames, their delimiter included
-  /// Bytes of rejected frames, their delimiter included (the bytes of a frame still
-  /// being collected are counted once its delimiter arrives). Idle delimiters are
-  /// not invalid.
+  /// Bytes of corrupted frames (corruptedFrames()), their delimiter included (the bytes
+  /// of a frame still being collected are counted once its delimiter arrives). Idle
+  /// delimiters and frames of an unknown type are not invalid.
   std::uint64_t invalid_bytes = 0;
+  /// Bytes of the frames of an unknown type, their delimiter included.
+  std::uint64_t unknown_type_bytes = 0;
 
-  /// Bytes that are not part of a valid frame: rejected frames, idle delimiters and
-  /// the frame still being collected.
+  /// Corrupted frames in the protocol's sense: a failed COBS decoding, a wrong length
+  /// (too short, not the size of its type, overlong) or a CRC mismatch. A frame with a
+  /// valid CRC but an unknown type is not corrupted: it is counted in unknown_types.
+  std::uint64_t corruptedFrames() const { return crc_errors + framing_errors; }
+
+  /// Bytes that are not part of a valid frame: rejected frames (unknown types included),
+  /// idle delimiters and the frame still being collected.
   std::uint64_t bytesOutsideFrames() const { return bytes - frame_bytes; }
 };
 

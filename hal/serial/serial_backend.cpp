@@ -60,6 +60,8 @@ HwResult SerialBackend::activate() {
   if (!configured_) return HwResult::error("activate() before configure() on " + name_);
   if (linkState() != LinkState::kConnected) return linkError();
   active_ = true;
+  // Only a Fault frame that arrives from now on stops this run (read()).
+  faults_at_activate_ = shared_->faults_received.load(std::memory_order_acquire);
   return HwResult::okay();
 }
 
@@ -107,6 +109,10 @@ HwResult SerialBackend::read(double, double dt, SensorFrame* out) {
     link_up_ = false;
     return linkError();
   }
+  // A Fault frame while the drives are on stops the run with the device's code
+  // (docs/serial-protocol.md 4.6); with them off the device's state is already safe.
+  if (active_ && shared_->faults_received.load(std::memory_order_acquire) != faults_at_activate_)
+    return deviceFaultError();
   const bool fresh = shared_->sensor.take();
   *out = shared_->sensor.front();
   out->fresh = fresh;
@@ -177,7 +183,24 @@ std::uint64_t SerialBackend::faultsReceived() const {
 }
 
 std::uint16_t SerialBackend::lastFaultCode() const {
-  return shared_->last_fault_code.load(std::memory_order_relaxed);
+  return static_cast<std::uint16_t>(shared_->last_fault.load(std::memory_order_relaxed) >> 32);
+}
+
+std::uint32_t SerialBackend::lastFaultDetail() const {
+  return static_cast<std::uint32_t>(shared_->last_fault.load(std::memory_order_relaxed));
+}
+
+std::uint64_t SerialBackend::unknownFrameTypes() const {
+  return shared_->frames_unknown_type.load(std::memory_order_relaxed);
+}
+
+HwResult SerialBackend::deviceFaultError() const {
+  const std::uint16_t code = lastFaultCode();
+  const char* name = protocol::faultCodeName(static_cast<protocol::FaultCode>(code));
+  return HwResult::error("serial port " + config_.port + ": device fault " +
+                         (name != nullptr ? name : "of an unknown code") + " (code " +
+                         std::to_string(code) + ", detail " + std::to_string(lastFaultDetail()) +
+                         ")");
 }
 
 HwResult SerialBackend::linkError() const {
@@ -193,7 +216,7 @@ HwResult SerialBackend::staleError(double silence_s) const {
   const std::uint64_t invalid = shared_->invalid_bytes_since_sensor.load(std::memory_order_relaxed);
   const std::uint64_t others = shared_->frames_since_sensor.load(std::memory_order_relaxed);
   const std::string port = "serial port " + config_.port + ": ";
-  if (invalid == 0)
+  if (invalid == 0 && others == 0)
     return HwResult::error(port + "no sensor frame for " + ms +
                            " ms (the device stopped answering)");
   // Bytes keep coming but do not decode: a firmware CRC bug, a wrong baud rate, noise.

@@ -16,8 +16,11 @@
 // reason>") and when no sensor frame came for stale_timeout_s ("no sensor frame for
 // N ms (the device stopped answering)", or "no valid frame in N ms (M bytes of
 // invalid data)" when bytes kept coming); the port thread keeps reopening the port
-// every 500 ms, so read() returns kOk again once the device is back. Error paths may
-// allocate.
+// every 500 ms, so read() returns kOk again once the device is back. While the drives
+// are on (between activate() and deactivate()), a Fault frame from the device makes
+// read() return "serial port /dev/pts/3: device fault AmplifierFault (code 5, detail 0)"
+// until deactivate(): the loop latches it and stops the run. Reserved sensor flag bits
+// (6-31) are cleared. Error paths may allocate.
 #include <QtGlobal>
 #include <memory>
 #include <string>
@@ -61,15 +64,21 @@ class SerialBackend final : public HardwareInterface {
   /// Any thread: commands never sent, because the queue to the port thread was full
   /// (it did not run for 64 ms) or the port did not drain its write backlog.
   std::uint64_t commandsDropped() const;
-  /// Any thread: Fault frames from the device, and the code of the last one.
+  /// Any thread: Fault frames from the device, and the code and detail of the last one.
   std::uint64_t faultsReceived() const;
   std::uint16_t lastFaultCode() const;
+  std::uint32_t lastFaultDetail() const;
+  /// Any thread: frames with a valid CRC but a type protocol v1 does not know. Dropped,
+  /// and not counted as corrupted (LinkCounters::frames_corrupted).
+  std::uint64_t unknownFrameTypes() const;
 
  private:
   HwResult waitForHandshake();
   /// The link's reason as an error; never waits (falls back to a generic text).
   HwResult linkError() const;
   HwResult staleError(double silence_s) const;
+  /// "serial port P: device fault WatchdogExpired (code 1, detail 41)": the last Fault frame.
+  HwResult deviceFaultError() const;
   void queueCommand(const ActuatorCommand& command);
   void stopPortThread();
 
@@ -80,10 +89,11 @@ class SerialBackend final : public HardwareInterface {
   SerialPortWorker* worker_ = nullptr;  ///< lives on thread_, deleted there
   bool configured_ = false;
   bool active_ = false;
-  std::uint32_t command_sequence_ = 0;  ///< loop thread
-  bool link_up_ = false;                ///< loop thread: connected at the last read()
-  double silence_s_ = 0.0;              ///< executed loop time since the last fresh frame
-  double period_s_ = 1.0;               ///< the loop's period: the smallest dt seen
+  std::uint64_t faults_at_activate_ = 0;  ///< faultsReceived() when the drives came on
+  std::uint32_t command_sequence_ = 0;    ///< loop thread
+  bool link_up_ = false;                  ///< loop thread: connected at the last read()
+  double silence_s_ = 0.0;                ///< executed loop time since the last fresh frame
+  double period_s_ = 1.0;                 ///< the loop's period: the smallest dt seen
 };
 
 }  // namespace cranelab

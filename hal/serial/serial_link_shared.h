@@ -40,17 +40,24 @@ struct SerialLinkShared {
   std::atomic<std::uint64_t> frames_received{0};
   std::atomic<std::uint64_t> frames_lost{0};
   std::atomic<std::uint64_t> frames_repeated{0};
+  /// Corrupted frames (COBS, length, CRC; docs/serial-protocol.md 8), not unknown types.
   std::atomic<std::uint64_t> frames_corrupted{0};
+  /// Frames with a valid CRC but a type this version does not know: counted apart.
+  std::atomic<std::uint64_t> frames_unknown_type{0};
   /// Implausible sensor sequence jumps taken as a new base (protocol/link_statistics.h).
   std::atomic<std::uint64_t> frames_resynced{0};
   std::atomic<std::uint64_t> frames_sent{0};
   std::atomic<std::uint64_t> commands_dropped{0};  ///< write backlog full
+  /// Fault frames from the device. The last one's code and detail are stored in
+  /// last_fault (code << 32 | detail) before this count is raised (release), so a reader
+  /// that sees the count (acquire) sees that fault or a later one.
   std::atomic<std::uint64_t> faults_received{0};
-  std::atomic<std::uint16_t> last_fault_code{0};
+  std::atomic<std::uint64_t> last_fault{0};
   // Since the last accepted sensor frame (or the handshake): what the stale-frame
   // error says about a silence, "stopped answering" or "no valid frame".
-  std::atomic<std::uint64_t> invalid_bytes_since_sensor{0};  ///< of rejected frames
-  std::atomic<std::uint64_t> frames_since_sensor{0};         ///< other valid frames
+  std::atomic<std::uint64_t> invalid_bytes_since_sensor{0};  ///< of corrupted frames
+  /// Other frames: valid ones and those of an unknown type.
+  std::atomic<std::uint64_t> frames_since_sensor{0};
 
   /// The link state's text: why the link is not connected, or, while connected, which
   /// device answered ("connected: device 'crane-fw 2.3.1' (id 0x00000042)"). Device

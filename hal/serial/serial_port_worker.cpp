@@ -144,15 +144,27 @@ std::string SerialPortWorker::handshakeTimeoutReason() const {
   const protocol::DecoderStats& now = decoder_.stats();
   const std::uint64_t bytes = now.bytes - at_handshake_.bytes;
   const std::uint64_t frames = now.frames - at_handshake_.frames;
-  const std::uint64_t invalid = now.bytesOutsideFrames() - at_handshake_.bytesOutsideFrames();
+  // Not the bytes of frames of an unknown type: they are valid frames of another kind.
+  const std::uint64_t invalid =
+      (now.bytesOutsideFrames() - now.unknown_type_bytes) -
+      (at_handshake_.bytesOutsideFrames() - at_handshake_.unknown_type_bytes);
   const std::string ms = std::to_string(config_.handshake_timeout_ms);
   if (bytes == 0) {
     return portText() + ": no answer to the version handshake within " + ms +
            " ms: no bytes received (is a CraneLab device connected?)";
   }
-  if (frames == 0) {
+  const std::uint64_t unknown = now.unknown_types - at_handshake_.unknown_types;
+  if (frames == 0 && unknown == 0) {
     // What a wrong baud rate, another protocol or a firmware CRC bug looks like.
     return portText() + ": no valid frame in " + ms + " ms (" + std::to_string(invalid) +
+           " bytes of invalid data)";
+  }
+  if (frames == 0) {
+    // Frames with a valid CRC, but of types this version does not know (another version).
+    std::array<char, 8> type{};
+    std::snprintf(type.data(), type.size(), "0x%02X", now.last_unknown_type);
+    return portText() + ": no valid frame in " + ms + " ms (" + std::to_string(unknown) +
+           " frames of an unknown type, the last " + type.data() + "; " + std::to_string(invalid) +
            " bytes of invalid data)";
   }
   return portText() + ": no answer to the version handshake within " + ms + " ms (" +
@@ -224,14 +236,23 @@ void SerialPortWorker::onWakeup() {
 void SerialPortWorker::handleFrame(const protocol::Frame& frame) {
   if (const auto* s = std::get_if<protocol::SensorDataFrame>(&frame)) return onSensor(*s);
   if (const auto* a = std::get_if<protocol::HelloAckFrame>(&frame)) return onHelloAck(*a);
-  if (const auto* f = std::get_if<protocol::FaultFrame>(&frame)) {
-    shared_->faults_received.fetch_add(1, std::memory_order_relaxed);
-    shared_->last_fault_code.store(static_cast<std::uint16_t>(f->code), std::memory_order_relaxed);
-  }
+  if (const auto* f = std::get_if<protocol::FaultFrame>(&frame)) return onFault(*f);
+  // Other valid frames a host does not expect (a Hello, a Command or a Heartbeat from the
+  // device) are counted as received and otherwise ignored (docs/serial-protocol.md 8).
+}
+
+void SerialPortWorker::onFault(const protocol::FaultFrame& fault) {
+  // SerialBackend::read() turns a fault that arrives while the drives are on into an
+  // error naming the code, which stops the run (docs/serial-protocol.md 4.6).
+  const std::uint64_t packed = static_cast<std::uint64_t>(fault.code) << 32 | fault.detail;
+  shared_->last_fault.store(packed, std::memory_order_relaxed);
+  shared_->faults_received.fetch_add(1, std::memory_order_release);
 }
 
 void SerialPortWorker::onHelloAck(const protocol::HelloAckFrame& ack) {
-  if (!handshake_timer_->isActive()) return;  // a late duplicate answer
+  // A HelloAck while linked (a late duplicate, or one the device sent unasked) is ignored,
+  // whatever version it carries: only the answer to a Hello of this handshake counts.
+  if (!handshake_timer_->isActive()) return;
   handshake_timer_->stop();
   if (ack.protocol_version != protocol::kProtocolVersion) {
     fail(portText() + ": protocol version mismatch: host speaks " +
@@ -252,7 +273,10 @@ void SerialPortWorker::onSensor(const protocol::SensorDataFrame& frame) {
   SensorFrame& out = shared_->sensor.back();
   const auto q = protocol::kEncoderScaleV1.toSi(frame.counts);
   out.q = Vec4(q[0], q[1], q[2], q[3]);
-  out.flags = frame.flags;
+  static_assert(protocol::kDefinedSensorFlags == (kLimitXMin | kLimitXMax | kLimitThetaMin |
+                                                  kLimitThetaMax | kDeviceFault | kDeviceWatchdog),
+                "protocol v1's sensor flags are core's SensorFlag bits");
+  out.flags = frame.flags & protocol::kDefinedSensorFlags;  // reserved bits are ignored
   out.device_time_us = frame.device_time_us;
   out.sequence = frame.sequence;
   out.fresh = true;
@@ -293,7 +317,8 @@ void SerialPortWorker::fail(const std::string& reason) {
 void SerialPortWorker::publishCounters() {
   const auto& rx = decoder_.stats();
   shared_->frames_received.store(rx.frames, std::memory_order_relaxed);
-  shared_->frames_corrupted.store(rx.corrupted, std::memory_order_relaxed);
+  shared_->frames_corrupted.store(rx.corruptedFrames(), std::memory_order_relaxed);
+  shared_->frames_unknown_type.store(rx.unknown_types, std::memory_order_relaxed);
   shared_->frames_lost.store(sensor_stats_.lost(), std::memory_order_relaxed);
   shared_->frames_repeated.store(sensor_stats_.repeated(), std::memory_order_relaxed);
   shared_->frames_resynced.store(sensor_stats_.resyncs(), std::memory_order_relaxed);
@@ -304,7 +329,10 @@ void SerialPortWorker::publishCounters() {
       rx.invalid_bytes - at_sensor_.invalid_bytes +
           (pending > protocol::kMaxEncodedFrame ? pending : 0),
       std::memory_order_relaxed);
-  shared_->frames_since_sensor.store(rx.frames - at_sensor_.frames, std::memory_order_relaxed);
+  // Other frames: valid ones and those of an unknown type (valid CRC).
+  shared_->frames_since_sensor.store(
+      rx.frames + rx.unknown_types - at_sensor_.frames - at_sensor_.unknown_types,
+      std::memory_order_relaxed);
 }
 
 }  // namespace cranelab

@@ -47,6 +47,7 @@ class SerialPortWorker : public QObject {
   void onWakeup();
   void handleFrame(const protocol::Frame& frame);
   void onHelloAck(const protocol::HelloAckFrame& ack);
+  void onFault(const protocol::FaultFrame& fault);
   void onSensor(const protocol::SensorDataFrame& frame);
   void send(const protocol::Frame& frame);
   /// The link failed: before it was ever up (configure fails) or after (reconnect).

@@ -460,7 +460,7 @@ void report(const Options& o, const std::string& pty, const Record& r, const Lin
   std::printf("%-36s received %zu, sequence gaps %llu, corrupted %llu, faults %llu\n",
               "sensor stream", r.sensors.size(),
               static_cast<unsigned long long>(r.sensor_sequence.lost()),
-              static_cast<unsigned long long>(link.stats().corrupted),
+              static_cast<unsigned long long>(link.stats().corruptedFrames()),
               static_cast<unsigned long long>(r.faults));
   printDistribution("bench wake-up lateness (no link)", distribution(r.wake_late_ns));
   if (link.hungUp()) std::printf("note: the emulator closed the pty before the end of the run\n");

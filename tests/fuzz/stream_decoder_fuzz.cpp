@@ -44,7 +44,7 @@ void check(bool ok, const char* what) {
 /// The counters that every version of DecoderStats has, and the byte counters where
 /// they exist (added in issue 8), so that the target builds either way.
 void checkMonotonic(const DecoderStats& before, const DecoderStats& after) {
-  check(after.frames >= before.frames && after.corrupted >= before.corrupted &&
+  check(after.frames >= before.frames && after.rejected >= before.rejected &&
             after.crc_errors >= before.crc_errors &&
             after.framing_errors >= before.framing_errors &&
             after.unknown_types >= before.unknown_types,
@@ -61,8 +61,10 @@ void checkMonotonic(const DecoderStats& before, const DecoderStats& after) {
 }
 
 void checkConsistent(const DecoderStats& s, std::uint64_t consumed) {
-  check(s.corrupted == s.crc_errors + s.framing_errors + s.unknown_types,
-        "corrupted != crc_errors + framing_errors + unknown_types");
+  check(s.rejected == s.crc_errors + s.framing_errors + s.unknown_types,
+        "rejected != crc_errors + framing_errors + unknown_types");
+  check(s.corruptedFrames() == s.crc_errors + s.framing_errors,
+        "corruptedFrames() != crc_errors + framing_errors");
   if constexpr (requires {
                   s.bytes;
                   s.frame_bytes;
@@ -74,7 +76,7 @@ void checkConsistent(const DecoderStats& s, std::uint64_t consumed) {
 }
 
 bool sameStats(const DecoderStats& a, const DecoderStats& b) {
-  bool same = a.frames == b.frames && a.corrupted == b.corrupted && a.crc_errors == b.crc_errors &&
+  bool same = a.frames == b.frames && a.rejected == b.rejected && a.crc_errors == b.crc_errors &&
               a.framing_errors == b.framing_errors && a.unknown_types == b.unknown_types &&
               a.last_unknown_type == b.last_unknown_type;
   if constexpr (requires {
@@ -168,7 +170,7 @@ void checkAgainstReference(std::span<const std::uint8_t> stream, const std::vect
             "a re-encoded frame does not decode to the same frame");
       continue;
     }
-    ++expected.corrupted;
+    ++expected.rejected;
     if (error == DecodeError::kCrc) ++expected.crc_errors;
     if (error == DecodeError::kUnknownType) {
       ++expected.unknown_types;
@@ -177,7 +179,7 @@ void checkAgainstReference(std::span<const std::uint8_t> stream, const std::vect
     if (error == DecodeError::kCobs || error == DecodeError::kLength) ++expected.framing_errors;
   }
   check(next_frame == frames.size(), "the decoder returned a frame the reference rejects");
-  check(stats.frames == expected.frames && stats.corrupted == expected.corrupted &&
+  check(stats.frames == expected.frames && stats.rejected == expected.rejected &&
             stats.crc_errors == expected.crc_errors &&
             stats.framing_errors == expected.framing_errors &&
             stats.unknown_types == expected.unknown_types &&

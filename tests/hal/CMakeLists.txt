@@ -6,6 +6,7 @@ add_executable(hal_tests
   protocol_test.cpp
   emulator_test.cpp
   emulator_process.cpp
+  scripted_device.cpp
   latest_value_test.cpp
   serial_backend_test.cpp
   simulated_crane_agreement_test.cpp

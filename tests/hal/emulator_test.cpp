@@ -2,6 +2,8 @@
 // handshake and watchdog, and the fault injector.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -161,6 +163,184 @@ TEST_F(DeviceTest, LimitSwitchFlagsFollowTheTrolley) {
   EXPECT_EQ(tick()->flags & (kLimitXMin | kLimitXMax), 0u);
 }
 
+// ---- Protocol v1 as docs/serial-protocol.md states it (issue 12, section 1) ----------
+
+/// The Fault frames among the replies.
+std::vector<protocol::FaultFrame> faults(const std::vector<Frame>& replies) {
+  std::vector<protocol::FaultFrame> out;
+  for (const Frame& f : replies)
+    if (const auto* fault = std::get_if<protocol::FaultFrame>(&f)) out.push_back(*fault);
+  return out;
+}
+
+// Item 1: a Hello forgets the last applied command sequence.
+TEST_F(DeviceTest, AHelloForgetsTheLastAppliedCommandSequence) {
+  receive(protocol::HelloFrame{});
+  for (std::uint32_t k = 0; k < 500; ++k) receive(protocol::CommandFrame{k, {1000, 0}});
+  receive(protocol::HelloFrame{});  // a second host: its commands start at 0 again
+  receive(protocol::CommandFrame{0, {2000, 0}});
+  EXPECT_NEAR(device_.duty()[0], 2000 / 32767.0, 1e-12) << "the first command after a Hello";
+  EXPECT_EQ(tick()->flags & kDeviceWatchdog, 0u);
+  receive(protocol::CommandFrame{1, {3000, 0}});
+  EXPECT_NEAR(device_.duty()[0], 3000 / 32767.0, 1e-12);
+  EXPECT_EQ(device_.counters().commands_repeated, 0u);
+  EXPECT_EQ(device_.counters().commands_applied, 502u);
+  EXPECT_EQ(device_.counters().commands_lost, 0u) << "a new sequence is no gap";
+}
+
+// Item 5: before a Hello the device streams nothing; it answers a command and a frame of
+// an unknown type with a Fault, and nothing else (no HelloAck, no sensor frame, no echo).
+TEST_F(DeviceTest, BeforeAHelloOnlyFaultsAnswerCommandsAndUnknownTypes) {
+  EXPECT_FALSE(tick().has_value());
+  receive(protocol::CommandFrame{77, {32767, 0}});
+  device_.receiveUnknownType(0x7E, now_us_, &replies_);
+  receive(protocol::HeartbeatFrame{3, 4});
+  ASSERT_EQ(replies_.size(), 2u);
+  EXPECT_EQ(std::get<protocol::FaultFrame>(replies_[0]),
+            (protocol::FaultFrame{protocol::FaultCode::kCommandBeforeHandshake, 77}));
+  EXPECT_EQ(std::get<protocol::FaultFrame>(replies_[1]),
+            (protocol::FaultFrame{protocol::FaultCode::kUnknownFrameType, 0x7E}));
+  EXPECT_EQ(device_.duty(), Vec2::Zero());
+  EXPECT_FALSE(tick().has_value());
+  // At most one of each code per 100 ms.
+  replies_.clear();
+  receive(protocol::CommandFrame{78, {32767, 0}});
+  EXPECT_TRUE(replies_.empty());
+  for (int k = 0; k < 100; ++k) tick();
+  receive(protocol::CommandFrame{79, {32767, 0}});
+  ASSERT_EQ(faults(replies_).size(), 1u);
+  EXPECT_EQ(faults(replies_)[0].detail, 79u);
+}
+
+// Item 5: after a version mismatch the device is not linked: commands are answered as
+// before a handshake and not applied, heartbeats are not echoed.
+TEST_F(DeviceTest, AfterAVersionMismatchCommandsAreRefusedAsBeforeAHandshake) {
+  receive(protocol::HelloFrame{2});
+  replies_.clear();
+  receive(protocol::CommandFrame{5, {32767, 0}});
+  receive(protocol::HeartbeatFrame{1, 2});
+  ASSERT_EQ(replies_.size(), 1u);
+  EXPECT_EQ(std::get<protocol::FaultFrame>(replies_[0]),
+            (protocol::FaultFrame{protocol::FaultCode::kCommandBeforeHandshake, 5}));
+  EXPECT_EQ(device_.duty(), Vec2::Zero());
+  EXPECT_EQ(device_.counters().commands_applied, 0u);
+}
+
+// Item 6: a Hello zeroes the PWM and sets the flag without a Fault WatchdogExpired; the
+// detail of a later expiry is the last command applied since that Hello.
+TEST_F(DeviceTest, AHelloTripsTheWatchdogWithoutAFault) {
+  receive(protocol::HelloFrame{});
+  receive(protocol::CommandFrame{900, {16384, 0}});
+  EXPECT_EQ(tick()->flags & kDeviceWatchdog, 0u);
+  replies_.clear();
+  receive(protocol::HelloFrame{});
+  EXPECT_NE(tick()->flags & kDeviceWatchdog, 0u);
+  EXPECT_EQ(device_.duty(), Vec2::Zero());
+  for (int k = 0; k < 200; ++k) tick();
+  EXPECT_TRUE(faults(replies_).empty()) << "a Hello-induced trip sends no Fault";
+  EXPECT_EQ(device_.counters().watchdog_trips, 0u);
+  receive(protocol::CommandFrame{3, {16384, 0}});  // behind 900: applied all the same
+  replies_.clear();
+  for (int k = 0; k < 50; ++k) tick();
+  ASSERT_EQ(faults(replies_).size(), 1u);
+  EXPECT_EQ(faults(replies_)[0], (protocol::FaultFrame{protocol::FaultCode::kWatchdogExpired, 3}));
+}
+
+// Item 6: a repeated command is not applied and does not feed the watchdog.
+TEST_F(DeviceTest, ARepeatedCommandDoesNotFeedTheWatchdog) {
+  receive(protocol::HelloFrame{});
+  receive(protocol::CommandFrame{10, {16384, 0}});
+  for (int k = 0; k < 49; ++k) {
+    tick();
+    receive(protocol::CommandFrame{10, {16384, 0}});  // the same frame again, every ms
+  }
+  EXPECT_FALSE(device_.watchdogTripped());
+  tick();  // 50 ms after the one applied command
+  EXPECT_TRUE(device_.watchdogTripped());
+  EXPECT_EQ(device_.counters().commands_repeated, 49u);
+}
+
+// Item 2: --watchdog wall measures the device's wall time since the last applied command;
+// the default counts executed ticks of at most 1 ms each.
+TEST(DeviceWatchdog, WallModeMeasuresWallTimeTicksModeExecutedTicks) {
+  for (const WatchdogClock clock : {WatchdogClock::kTicks, WatchdogClock::kWall}) {
+    DeviceConfig config;
+    config.watchdog_clock = clock;
+    EmulatedDevice device(config);
+    std::vector<Frame> replies;
+    device.receive(protocol::HelloFrame{}, 0, &replies);
+    device.receive(protocol::CommandFrame{0, {16384, 0}}, 1000, &replies);
+    device.tick(2000, 1e-3, &replies);
+    ASSERT_FALSE(device.watchdogTripped());
+    // The emulator did not run for 60 ms (one tick comes 60 ms after the last).
+    device.tick(62000, 1e-3, &replies);
+    EXPECT_EQ(device.watchdogTripped(), clock == WatchdogClock::kWall);
+    device.receive(protocol::CommandFrame{1, {16384, 0}}, 62500, &replies);
+    for (std::uint64_t t = 63000; t < 63000 + 49000; t += 1000) device.tick(t, 1e-3, &replies);
+    EXPECT_FALSE(device.watchdogTripped()) << "49.5 ms after a command";
+    device.tick(112500, 1e-3, &replies);
+    EXPECT_TRUE(device.watchdogTripped()) << "50 ms after a command, in both modes";
+  }
+}
+
+TEST(EmulatorOptions, WatchdogModeIsTicksOrWall) {
+  EmulatorOptions o;
+  ASSERT_EQ(parse({}, &o), "");
+  EXPECT_FALSE(o.watchdog_wall) << "ticks by default";
+  ASSERT_EQ(parse({"--watchdog", "wall"}, &o), "");
+  EXPECT_TRUE(o.watchdog_wall);
+  ASSERT_EQ(parse({"--watchdog=ticks"}, &o), "");
+  EXPECT_FALSE(o.watchdog_wall);
+  EXPECT_EQ(parse({"--watchdog", "wallclock"}, &o),
+            "--watchdog expects 'ticks' or 'wall', got 'wallclock'");
+  EXPECT_NE(std::string(emulatorUsage()).find("--watchdog ticks|wall"), std::string::npos);
+}
+
+// Item 10: the directions of the counts. A positive duty drives its axis towards increasing
+// counts; the payload lags behind: a trolley accelerating outwards (+x) swings it to
+// alpha < 0, a jib accelerating towards +theta swings it to beta < 0.
+TEST(DeviceEncoders, PositiveDutiesIncreaseTheCountsAndThePayloadLagsBehind) {
+  DeviceConfig config;
+  config.crane.initial.q[kX] = 0.3;
+  EmulatedDevice device(config);
+  std::vector<Frame> replies;
+  device.receive(protocol::HelloFrame{}, 0, &replies);
+  const auto first = device.tick(1000, 1e-3, &replies)->counts;
+  EXPECT_EQ(first, (std::array<std::int32_t, 4>{30000, 0, 0, 0}));
+  std::array<std::int32_t, 4> counts{};
+  for (std::uint32_t k = 0; k < 100; ++k) {
+    device.receive(protocol::CommandFrame{k, {16384, 16384}}, 1000 * (k + 1), &replies);
+    counts = device.tick(1000 * (k + 2), 1e-3, &replies)->counts;
+  }
+  EXPECT_GT(counts[0], first[0] + 100) << "x";
+  EXPECT_GT(counts[1], first[1] + 10) << "theta";
+  EXPECT_LT(counts[2], 0) << "alpha: the payload stays behind the trolley (towards -x)";
+  EXPECT_LT(counts[3], 0) << "beta: the payload stays behind the slewing jib (towards -theta)";
+}
+
+// Item 10: the emulator's trolley limit switches close at x <= -0.01 m and x >= 0.60 m,
+// outside the host's travel limits 0.02..0.55 m; it has no jib limit switches.
+TEST(DeviceEncoders, TheLimitSwitchesCloseOutsideTheHostsTravelLimits) {
+  const auto flagsAt = [](double x, double theta) {
+    DeviceConfig config;
+    config.crane.initial.q[kX] = x;
+    config.crane.initial.q[kTheta] = theta;
+    EmulatedDevice device(config);
+    std::vector<Frame> replies;
+    device.receive(protocol::HelloFrame{}, 0, &replies);
+    return device.tick(1000, 1e-3, &replies)->flags &
+           (kLimitXMin | kLimitXMax | kLimitThetaMin | kLimitThetaMax);
+  };
+  EXPECT_EQ(flagsAt(-0.01, 0), static_cast<std::uint32_t>(kLimitXMin));
+  EXPECT_EQ(flagsAt(-0.0099, 0), 0u);
+  EXPECT_EQ(flagsAt(0.02, 0), 0u);
+  EXPECT_EQ(flagsAt(0.55, 0), 0u);
+  EXPECT_EQ(flagsAt(0.5999, 0), 0u);
+  EXPECT_EQ(flagsAt(0.60, 0), static_cast<std::uint32_t>(kLimitXMax));
+  EXPECT_EQ(flagsAt(0.3, 4 * M_PI), 0u) << "no jib limit switches";
+  EXPECT_EQ(flagsAt(0.3, -4 * M_PI), 0u);
+}
+
 TEST(DelayLine, ReleasesBytesInOrderAfterTheDelay) {
   DelayLine line(20000);
   const std::uint8_t a[] = {1, 2}, b[] = {3};
@@ -193,7 +373,7 @@ TEST(FaultInjector, DamagedFramesFailExactlyOnce) {
   }
   EXPECT_NEAR(static_cast<double>(injector.counts().dropped), 500, 80);
   EXPECT_NEAR(static_cast<double>(injector.counts().corrupted), 1500, 120);
-  EXPECT_EQ(decoder.stats().corrupted, injector.counts().corrupted);
+  EXPECT_EQ(decoder.stats().rejected, injector.counts().corrupted);
   EXPECT_EQ(decoder.stats().frames, sent - injector.counts().corrupted);
 }
 

@@ -14,6 +14,8 @@
 #include "protocol/link_statistics.h"
 #include "protocol/printable_text.h"
 #include "protocol/stream_decoder.h"
+#include "runtime/safety_supervisor.h"
+#include "sim/simulated_crane_defaults.h"
 
 namespace cranelab::protocol {
 namespace {
@@ -206,7 +208,11 @@ TEST(Frames, DecodeRejectsWrongLengthAndUnknownType) {
   EXPECT_TRUE(decodeAll(decoder, stream, 100).empty());
   EXPECT_EQ(decoder.stats().unknown_types, 1u);
   EXPECT_EQ(decoder.stats().last_unknown_type, 0x7E);
-  EXPECT_EQ(decoder.stats().corrupted, 1u);
+  EXPECT_EQ(decoder.stats().rejected, 1u) << "every rejected frame";
+  // Not corrupted in the protocol's sense (docs/serial-protocol.md 8): its CRC is valid.
+  EXPECT_EQ(decoder.stats().corruptedFrames(), 0u);
+  EXPECT_EQ(decoder.stats().invalid_bytes, 0u);
+  EXPECT_EQ(decoder.stats().unknown_type_bytes, stream.size());
   EXPECT_EQ(decodeRawFrame(Bytes{0x11, 0, 0}, &out), DecodeError::kLength);
 }
 
@@ -265,6 +271,66 @@ TEST(EncoderScale, DefaultsAndRoundTrip) {
   EXPECT_NEAR(si[3], -0.05, 3.1416 / 4096);
   EXPECT_EQ(s.toCounts({1e9, std::nan(""), 0, 0})[0], 2147483647);
   EXPECT_EQ(s.toCounts({1e9, std::nan(""), 0, 0})[1], 0);
+}
+
+// Item 10 of issue 12: the facts docs/serial-protocol.md 5 states about the counts.
+TEST(EncoderScale, RoundingTiesGoAwayFromZero) {
+  EncoderScale unit;  // one count per metre: the products below are exact
+  unit.x_counts_per_m = 1.0;
+  EXPECT_EQ(unit.toCounts({0.5, 0, 0, 0})[0], 1);
+  EXPECT_EQ(unit.toCounts({-0.5, 0, 0, 0})[0], -1);
+  EXPECT_EQ(unit.toCounts({2.5, 0, 0, 0})[0], 3);
+  EXPECT_EQ(unit.toCounts({-2.5, 0, 0, 0})[0], -3);
+  EXPECT_EQ(unit.toCounts({2.4999999, 0, 0, 0})[0], 2);
+  EXPECT_EQ(kEncoderScaleV1.toCounts({-1e9, 0, 0, 0})[0], -2147483647 - 1) << "saturates";
+}
+
+TEST(EncoderScale, ThetaIsMultiTurnAndNeverWrapped) {
+  const EncoderScale& s = kEncoderScaleV1;
+  constexpr double kPi = 3.141592653589793;
+  EXPECT_EQ(s.toCounts({0, 2.5 * kPi, 0, 0})[1], 20480) << "a turn and a quarter";
+  EXPECT_EQ(s.toCounts({0, -2.5 * kPi, 0, 0})[1], -20480);
+  EXPECT_DOUBLE_EQ(s.toSi({0, 20480, 0, 0})[1], 2.5 * kPi) << "not reduced to (-pi, pi]";
+  EXPECT_DOUBLE_EQ(s.toSi({0, -16384 * 3, 0, 0})[1], -6 * kPi);
+}
+
+TEST(EncoderScale, TheHostsLimitsInCounts) {
+  const EncoderScale& s = kEncoderScaleV1;
+  constexpr double kPi = 3.141592653589793;
+  // The host's travel limits x 0.02..0.55 m, theta -pi..pi and swing limit 30 deg
+  // (core/runtime/safety_supervisor.h); the simulated crane's (and so the emulator's)
+  // trolley limit switches at x = -0.01 m and 0.60 m (core/sim/simulated_crane_defaults.h).
+  const SafetyLimits limits;
+  ASSERT_EQ(limits.x_min_m, 0.02);
+  ASSERT_EQ(limits.x_max_m, 0.55);
+  ASSERT_EQ(limits.theta_min_rad, -kPi);
+  ASSERT_EQ(limits.theta_max_rad, kPi);
+  ASSERT_DOUBLE_EQ(limits.swing_limit_rad, 30 * kPi / 180);
+  ASSERT_EQ(sim_defaults::xLimitSwitches_m(), Vec2(-0.01, 0.60));
+  const auto counts = [&](double x, double theta, double swing) {
+    return s.toCounts({x, theta, swing, -swing});
+  };
+  EXPECT_EQ(counts(limits.x_min_m, limits.theta_min_rad, limits.swing_limit_rad),
+            (std::array<std::int32_t, 4>{2000, -8192, 341, -341}));
+  EXPECT_EQ(counts(limits.x_max_m, limits.theta_max_rad, 0),
+            (std::array<std::int32_t, 4>{55000, 8192, 0, 0}));
+  EXPECT_EQ(counts(sim_defaults::xLimitSwitches_m()[0], 0, 0)[0], -1000);
+  EXPECT_EQ(counts(sim_defaults::xLimitSwitches_m()[1], 0, 0)[0], 60000);
+  EXPECT_DOUBLE_EQ(s.countSize()[0], 1e-5);
+  EXPECT_DOUBLE_EQ(s.countSize()[1], 2 * kPi / 16384);
+  EXPECT_DOUBLE_EQ(s.countSize()[2], 2 * kPi / 4096);
+}
+
+TEST(Frames, FaultCodesHaveTheDocumentsNames) {
+  EXPECT_STREQ(faultCodeName(FaultCode::kWatchdogExpired), "WatchdogExpired");
+  EXPECT_STREQ(faultCodeName(FaultCode::kVersionMismatch), "VersionMismatch");
+  EXPECT_STREQ(faultCodeName(FaultCode::kUnknownFrameType), "UnknownFrameType");
+  EXPECT_STREQ(faultCodeName(FaultCode::kCommandBeforeHandshake), "CommandBeforeHandshake");
+  EXPECT_STREQ(faultCodeName(FaultCode::kAmplifierFault), "AmplifierFault");
+  EXPECT_STREQ(faultCodeName(FaultCode::kEncoderFault), "EncoderFault");
+  EXPECT_EQ(faultCodeName(static_cast<FaultCode>(0)), nullptr);
+  EXPECT_EQ(faultCodeName(static_cast<FaultCode>(7)), nullptr);
+  EXPECT_EQ(kDefinedSensorFlags, 0x3Fu);
 }
 
 // ---- Stream decoder -----------------------------------------------------------
@@ -337,7 +403,7 @@ TEST(StreamDecoder, DecodesBackToBackFramesInAnyChunking) {
   for (std::size_t chunk : {1u, 2u, 3u, 17u, 64u, 100000u}) {
     StreamDecoder decoder;
     EXPECT_EQ(decodeAll(decoder, stream, chunk), sent) << "chunk " << chunk;
-    EXPECT_EQ(decoder.stats().corrupted, 0u);
+    EXPECT_EQ(decoder.stats().rejected, 0u);
     EXPECT_EQ(decoder.stats().frames, sent.size());
   }
 }
@@ -367,8 +433,8 @@ TEST(StreamDecoder, RejectsEveryCorruptedFrame) {
   EXPECT_EQ(decoded, intact);
   EXPECT_GT(damaged, kFrames / 3);
   // A damaged frame is rejected at least once (twice if the damage wrote a 0x00).
-  EXPECT_GE(decoder.stats().corrupted, static_cast<std::uint64_t>(damaged));
-  EXPECT_LE(decoder.stats().corrupted, static_cast<std::uint64_t>(2 * damaged));
+  EXPECT_GE(decoder.stats().rejected, static_cast<std::uint64_t>(damaged));
+  EXPECT_LE(decoder.stats().rejected, static_cast<std::uint64_t>(2 * damaged));
 }
 
 // Property: garbage of any content and length costs at most the frame that
@@ -401,7 +467,7 @@ TEST(StreamDecoder, ResynchronisesAfterRandomGarbage) {
     }
   }
   EXPECT_EQ(next, decoded.size()) << "a frame was decoded that was never sent";
-  EXPECT_GT(decoder.stats().corrupted, 0u);
+  EXPECT_GT(decoder.stats().rejected, 0u);
   const auto guaranteed = std::count(must_decode.begin(), must_decode.end(), true);
   EXPECT_GE(decoded.size(), static_cast<std::size_t>(guaranteed));
   EXPECT_GT(guaranteed, 3000);
@@ -432,7 +498,7 @@ TEST(StreamDecoder, OverlongFrameIsCountedOnceAndSkipped) {
   const auto decoded = decodeAll(decoder, stream, 7);
   ASSERT_EQ(decoded.size(), 1u);
   EXPECT_EQ(decoded[0], Frame(HeartbeatFrame{1, 2}));
-  EXPECT_EQ(decoder.stats().corrupted, 1u);
+  EXPECT_EQ(decoder.stats().rejected, 1u);
   EXPECT_EQ(decoder.stats().framing_errors, 1u);
   EXPECT_EQ(decoder.stats().invalid_bytes, kMaxEncodedFrame + 51) << "discarded bytes too";
   EXPECT_EQ(decoder.pendingBytes(), 0u);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "emulator_process.h"
+#include "scripted_device.h"
 #include "serial/serial_backend.h"
 
 namespace cranelab {
@@ -22,6 +23,7 @@ namespace {
 
 using testing::counter;
 using testing::EmulatorProcess;
+using testing::ScriptedDevice;
 using Clock = std::chrono::steady_clock;
 
 SerialBackendConfig configFor(const std::string& path) {
@@ -421,6 +423,201 @@ TEST(SerialBackend, ALinkThatTurnsToGarbageHasNoValidFrame) {
   // 39 bytes per ms for 300 ms, unless the machine stalled the emulator meanwhile.
   EXPECT_GT(invalidBytesIn(reason), 1000) << reason;
   EXPECT_EQ(backend.linkState(), LinkState::kConnected) << "the port itself is fine";
+}
+
+// ---- Protocol v1 as docs/serial-protocol.md states it (issue 12, section 1) ----------
+
+/// Runs the loop until a fresh frame came (or 1 s passed); the last step.
+Step untilFresh(SerialBackend& backend) {
+  return runLoop(backend, 1.0, [](const Step& s) { return s.frame.fresh || !s.result.ok(); })
+      .back();
+}
+
+// Item 1: at a Hello the device forgets the last applied command sequence. A second host
+// (a new backend, whose sequence starts at 0 again) is obeyed from its first command.
+TEST(SerialBackend, ASecondConnectionIsObeyedFromItsFirstCommand) {
+  EmulatorProcess emulator({"--x0", "0.2", "--duration", "20"});
+  ASSERT_TRUE(emulator.started());
+  std::size_t first_commands = 0;
+  {
+    SerialBackend first(tolerantConfigFor(emulator.ptyPath()));
+    ASSERT_TRUE(first.configure().ok()) << first.linkReason();
+    ASSERT_TRUE(first.activate().ok());
+    first_commands = runLoop(first, 0.3, never, [](double) { return Vec2(0.2, 0.0); }).size();
+    ASSERT_TRUE(first.cleanup().ok());  // queues and sends one more (zero) command
+  }
+  SerialBackend second(tolerantConfigFor(emulator.ptyPath()));
+  ASSERT_TRUE(second.configure().ok()) << second.linkReason();
+  ASSERT_TRUE(second.activate().ok());
+  // Its sequence numbers 0, 1, 2 ... lie behind the first host's last one: a device that
+  // kept that one would ignore them all as repeats and its watchdog flag would stay set.
+  const auto steps = runLoop(
+      second, 1.0,
+      [](const Step& s) { return s.frame.fresh && (s.frame.flags & kDeviceWatchdog) == 0; },
+      [](double) { return Vec2(0.2, 0.0); });
+  ASSERT_TRUE(steps.back().result.ok()) << steps.back().result.reason;
+  EXPECT_EQ(steps.back().frame.flags & kDeviceWatchdog, 0u) << "the device ignored the host";
+  const std::size_t second_commands = steps.size();
+  ASSERT_TRUE(second.cleanup().ok());
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const QJsonObject s = emulator.stop();
+  EXPECT_EQ(counter(s, "hellos"), 2);
+  EXPECT_EQ(counter(s, "commands_repeated"), 0);
+  EXPECT_EQ(counter(s, "commands_applied"),
+            static_cast<qint64>(first_commands + 1 + second_commands + 1));
+}
+
+// Item 9: a Fault frame that arrives while the drives are on stops the run with its code.
+// Here the device's own watchdog: the host stops sending commands with the drives on.
+TEST(SerialBackend, TheDevicesWatchdogFaultStopsTheRunWithItsCodeAndDetail) {
+  EmulatorProcess emulator({"--duration", "10"});
+  ASSERT_TRUE(emulator.started());
+  SerialBackend backend(tolerantConfigFor(emulator.ptyPath()));
+  ASSERT_TRUE(backend.configure().ok()) << backend.linkReason();
+  ASSERT_TRUE(backend.activate().ok());
+  const auto driven = runLoop(backend, 0.1, never, [](double) { return Vec2(0.1, 0.0); });
+  ASSERT_TRUE(std::none_of(driven.begin(), driven.end(), isError));
+  const auto silent = runLoop(backend, 1.0, isError);  // reads only: no more commands
+  ASSERT_TRUE(isError(silent.back())) << "the watchdog's Fault did not stop the run";
+  const std::string& reason = silent.back().result.reason;
+  const std::string prefix =
+      "serial port " + emulator.ptyPath() + ": device fault WatchdogExpired (code 1, detail ";
+  ASSERT_EQ(reason.rfind(prefix, 0), 0u) << reason;
+  // The detail is the sequence of the last command applied: the host's last one, unless
+  // this machine stalled the host for 50 ms while it was still sending.
+  const long long detail = std::stoll(reason.substr(prefix.size()));
+  EXPECT_LE(detail, static_cast<long long>(driven.size()) - 1) << reason;
+  EXPECT_GE(detail, 0);
+  EXPECT_EQ(backend.lastFaultCode(), 1u);
+  const double after_ms = msSince(driven.back().when, silent.back().when);
+  EXPECT_GE(after_ms, 45.0) << "50 ms of device watchdog";
+  ASSERT_TRUE(backend.deactivate().ok());
+  SensorFrame frame;
+  EXPECT_TRUE(backend.read(0, 1e-3, &frame).ok()) << "with the drives off a fault stops nothing";
+}
+
+TEST(SerialBackend, AFaultFrameStopsOnlyARunAndNamesAnyCode) {
+  ScriptedDevice device;
+  ASSERT_FALSE(device.path().empty());
+  SerialBackend backend(tolerantConfigFor(device.path()));
+  ASSERT_TRUE(backend.configure().ok()) << backend.linkReason();
+  // Drives off: counted, nothing stops.
+  device.send(protocol::FaultFrame{protocol::FaultCode::kAmplifierFault, 7});
+  const auto idle =
+      runLoop(backend, 0.3, [&](const Step&) { return backend.faultsReceived() > 0; });
+  ASSERT_EQ(backend.faultsReceived(), 1u);
+  EXPECT_EQ(backend.lastFaultDetail(), 7u);
+  EXPECT_TRUE(untilFresh(backend).result.ok());
+  // Drives on: the fault before activate() does not count, a new one stops the run.
+  ASSERT_TRUE(backend.activate().ok());
+  EXPECT_TRUE(untilFresh(backend).result.ok());
+  device.send(protocol::FaultFrame{protocol::FaultCode::kEncoderFault, 2});
+  auto steps = runLoop(backend, 1.0, isError);
+  ASSERT_TRUE(isError(steps.back()));
+  EXPECT_EQ(steps.back().result.reason,
+            "serial port " + device.path() + ": device fault EncoderFault (code 6, detail 2)");
+  ASSERT_TRUE(backend.deactivate().ok());
+  EXPECT_TRUE(untilFresh(backend).result.ok());
+  ASSERT_TRUE(backend.activate().ok());
+  device.send(protocol::FaultFrame{static_cast<protocol::FaultCode>(99), 5});
+  steps = runLoop(backend, 1.0, isError);
+  ASSERT_TRUE(isError(steps.back()));
+  EXPECT_EQ(
+      steps.back().result.reason,
+      "serial port " + device.path() + ": device fault of an unknown code (code 99, detail 5)");
+  EXPECT_EQ(backend.faultsReceived(), 3u);
+}
+
+TEST(SerialBackend, ReservedSensorFlagBitsAreIgnored) {
+  ScriptedDevice device;
+  ASSERT_FALSE(device.path().empty());
+  device.setFlags(0xFFFFFFC0u | kLimitXMin);
+  SerialBackend backend(tolerantConfigFor(device.path()));
+  ASSERT_TRUE(backend.configure().ok()) << backend.linkReason();
+  const Step s = untilFresh(backend);
+  ASSERT_TRUE(s.result.ok()) << s.result.reason;
+  ASSERT_TRUE(s.frame.fresh);
+  EXPECT_EQ(s.frame.flags, static_cast<std::uint32_t>(kLimitXMin));
+  EXPECT_NEAR(s.frame.q[kX], 0.05, 1e-12);
+}
+
+// Item 4: a frame with a valid CRC but an unknown type is not corrupted; valid frames a
+// host does not expect from a device are ignored.
+TEST(SerialBackend, UnknownTypesAreCountedApartFromCorruptedFrames) {
+  ScriptedDevice device;
+  ASSERT_FALSE(device.path().empty());
+  SerialBackend backend(tolerantConfigFor(device.path()));
+  ASSERT_TRUE(backend.configure().ok()) << backend.linkReason();
+  std::vector<std::uint8_t> bytes = ScriptedDevice::rawFrame(0x7E, {1, 2, 3});
+  std::vector<std::uint8_t> bad = ScriptedDevice::rawFrame(0x20, std::vector<std::uint8_t>(12, 9));
+  bad[3] ^= 0x01;  // a heartbeat with one bit flipped: CRC mismatch (never a new 0x00)
+  ASSERT_NE(bad[3], 0);
+  bytes.insert(bytes.end(), bad.begin(), bad.end());
+  device.sendBytes(bytes);
+  runLoop(backend, 1.0, [&](const Step&) {
+    return backend.unknownFrameTypes() + backend.counters().frames_corrupted >= 2;
+  });
+  EXPECT_EQ(backend.unknownFrameTypes(), 1u);
+  EXPECT_EQ(backend.counters().frames_corrupted, 1u);
+}
+
+TEST(SerialBackend, UnexpectedValidFramesFromTheDeviceAreIgnored) {
+  ScriptedDevice device;
+  ASSERT_FALSE(device.path().empty());
+  SerialBackend backend(tolerantConfigFor(device.path()));
+  ASSERT_TRUE(backend.configure().ok()) << backend.linkReason();
+  const std::string linked = backend.linkReason();
+  ASSERT_TRUE(backend.activate().ok());
+  protocol::HelloAckFrame other;
+  other.protocol_version = 2;  // even another version: not an answer to this handshake
+  other.setFirmwareText("late");
+  device.send(other);
+  device.send(protocol::CommandFrame{1, {32767, 32767}});
+  device.send(protocol::HelloFrame{});
+  device.send(protocol::HeartbeatFrame{5, 6});
+  const auto steps = runLoop(backend, 0.3, never);
+  EXPECT_TRUE(std::none_of(steps.begin(), steps.end(), isError)) << steps.back().result.reason;
+  EXPECT_GT(countFresh(steps), 100u);
+  EXPECT_EQ(backend.linkState(), LinkState::kConnected);
+  EXPECT_EQ(backend.linkReason(), linked);
+  EXPECT_EQ(backend.counters().frames_corrupted, 0u);
+  EXPECT_EQ(backend.unknownFrameTypes(), 0u);
+}
+
+// Item 8: a hang-up before the HelloAck is named as one too, not with the OS's text.
+TEST(SerialBackend, AHangUpDuringTheHandshakeIsNamedAsSuch) {
+  // No valid frame (so no HelloAck) ever goes out; the pty is closed after 200 ms, within
+  // the 500 ms of the handshake.
+  EmulatorProcess emulator({"--garbage-only", "--disconnect-after", "0.2"});
+  ASSERT_TRUE(emulator.started());
+  SerialBackend backend(configFor(emulator.ptyPath()));
+  const HwResult r = backend.configure();
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.reason, "serial port " + emulator.ptyPath() + ": device closed (hang-up)");
+}
+
+// Item 2: the emulator's watchdog mode is in its summary.
+TEST(SerialBackend, TheEmulatorSaysWhichWatchdogItRuns) {
+  EmulatorProcess wall({"--watchdog", "wall", "--duration", "0.05"});
+  ASSERT_TRUE(wall.started());
+  EXPECT_EQ(wall.waitForSummary(3000).value("watchdog").toString(), "wall");
+  EmulatorProcess ticks({"--duration", "0.05"});
+  ASSERT_TRUE(ticks.started());
+  EXPECT_EQ(ticks.waitForSummary(3000).value("watchdog").toString(), "ticks");
+}
+
+// Item 8: a device whose frames are valid but none of a known type (another version).
+TEST(SerialBackend, ADeviceAnsweringWithUnknownTypesIsNamedAsSuch) {
+  ScriptedDevice device(ScriptedDevice::Mode::kUnknownTypesOnly);
+  ASSERT_FALSE(device.path().empty());
+  SerialBackend backend(configFor(device.path()));
+  const HwResult r = backend.configure();
+  ASSERT_FALSE(r.ok());
+  const std::string prefix = "serial port " + device.path() + ": no valid frame in 500 ms (";
+  EXPECT_EQ(r.reason.rfind(prefix, 0), 0u) << r.reason;
+  EXPECT_NE(r.reason.find(" frames of an unknown type, the last 0x7E; 0 bytes of invalid data)"),
+            std::string::npos)
+      << r.reason;
 }
 
 }  // namespace
