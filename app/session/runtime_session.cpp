@@ -64,7 +64,8 @@ bool RuntimeSession::launch(std::unique_ptr<HardwareInterface> backend, std::str
 }
 
 hal::BackendContext RuntimeSession::backendContext() const {
-  return {simulatedCrane(config_, simulator_options_, config_.simulator_initial)};
+  return {simulatedCrane(config_, simulator_options_, config_.simulator_initial),
+          config_.loop.realtime_priority};
 }
 
 bool RuntimeSession::connect(const std::string& backend_uri, std::string* error) {

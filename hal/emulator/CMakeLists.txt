@@ -7,6 +7,7 @@ add_library(cranelab_emulator_lib STATIC
   fault_injector.cpp
   delay_line.cpp
   emulator_loop.cpp
+  gap_histogram.cpp
 )
 target_include_directories(cranelab_emulator_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cranelab_emulator_lib PUBLIC cranelab_protocol cranelab_core util)

@@ -151,6 +151,9 @@ void EmulatorLoop::decode(std::span<const std::uint8_t> input, std::uint64_t now
     if (decoder_.stats().unknown_types != unknown_before)
       device_.receiveUnknownType(decoder_.stats().last_unknown_type, now_us, &replies_);
     if (complete) device_.receive(frame, now_us, &replies_);
+    if (complete && std::holds_alternative<protocol::HelloFrame>(frame)) command_gaps_.restart();
+    if (complete && std::holds_alternative<protocol::CommandFrame>(frame))
+      command_gaps_.add(now_us);
     if (complete && std::holds_alternative<protocol::HelloFrame>(frame) && device_.linked())
       stream_restarted_ = true;
     for (const auto& reply : replies_) emit(reply, now_us);
@@ -213,6 +216,10 @@ std::string EmulatorLoop::summaryJson(ExitReason reason) const {
      << ",\"host_frames_received\":" << rx.frames
      << ",\"host_frames_corrupted\":" << rx.corruptedFrames()
      << ",\"host_frames_unknown_type\":" << rx.unknown_types
+     << ",\"command_gaps\":" << command_gaps_.count()
+     << ",\"command_gap_p50_us\":" << command_gaps_.percentileUs(0.5)
+     << ",\"command_gap_p99_us\":" << command_gaps_.percentileUs(0.99)
+     << ",\"command_gap_max_us\":" << command_gaps_.maxUs()
      << ",\"watchdog_trips\":" << d.watchdog_trips << ",\"faults_sent\":" << d.faults_sent
      << ",\"overruns\":" << counters_.overruns << ",\"max_late_us\":" << counters_.max_late_us
      << ",\"realtime\":" << (realtime_ ? "true" : "false") << ",\"watchdog\":\""

@@ -17,6 +17,7 @@
 #include "emulated_device.h"
 #include "emulator_options.h"
 #include "fault_injector.h"
+#include "gap_histogram.h"
 #include "protocol/stream_decoder.h"
 #include "pseudo_terminal.h"
 
@@ -75,6 +76,7 @@ class EmulatorLoop {
   bool realtime_ = false;
   bool stream_restarted_ = false;  ///< a Hello linked the device: tick at once
   LoopCounters counters_;
+  GapHistogram command_gaps_;  ///< between the host's commands as they arrive, per link
   std::int64_t start_ns_ = 0;
   std::int64_t next_tick_ns_ = 0;  ///< absolute deadline of the next tick (CLOCK_MONOTONIC)
   std::int64_t disconnect_ns_ = 0;

@@ -57,6 +57,11 @@ const std::map<std::string_view, OptionSpec>& specs() {
         [](auto v, auto* o) {
           return parseInt(v, &o->watchdog_ms) && o->watchdog_ms >= 1 && o->watchdog_ms <= 10000;
         }}},
+      {"--priority",
+       {"an integer in [0, 99]",
+        [](auto v, auto* o) {
+          return parseInt(v, &o->priority) && o->priority >= 0 && o->priority <= 99;
+        }}},
       {"--watchdog",
        {"'ticks' or 'wall'",
         [](auto v, auto* o) {
@@ -165,6 +170,8 @@ pty's slave path as the first line of stdout, and one JSON line of frame counts 
                              1 ms ticks, so a stall of the emulator process does not trip
                              it; 'wall' is the device's wall time since the last applied
                              command, as the protocol says and a firmware measures it
+  --priority N               SCHED_FIFO priority tried for the emulator, 0..99; 0 = normal
+                             scheduling (default 20; runs normally without the privilege)
   --duration S               exit after S seconds (default: run until SIGINT/SIGTERM)
   --seed N                   seed of the fault injection (default 1)
   --x0 M                     initial trolley position in metres (default 0)

@@ -9,12 +9,15 @@
 namespace cranelab::emulator {
 
 struct EmulatorOptions {
-  double drop_fraction = 0.0;                ///< of sensor frames, not sent at all
-  double corrupt_fraction = 0.0;             ///< of sensor frames, sent with one byte damaged
-  int delay_ms = 0;                          ///< added latency of everything the device sends
-  int watchdog_ms = 50;                      ///< the command watchdog (docs/serial-protocol.md 7)
-  bool watchdog_wall = false;                ///< --watchdog wall: device wall time, not ticks
-  std::optional<double> disconnect_after_s;  ///< close the pty master and exit
+  double drop_fraction = 0.0;     ///< of sensor frames, not sent at all
+  double corrupt_fraction = 0.0;  ///< of sensor frames, sent with one byte damaged
+  int delay_ms = 0;               ///< added latency of everything the device sends
+  int watchdog_ms = 50;           ///< the command watchdog (docs/serial-protocol.md 7)
+  bool watchdog_wall = false;     ///< --watchdog wall: device wall time, not ticks
+  /// SCHED_FIFO priority tried for the emulator (0 = normal scheduling). A device is not
+  /// scheduled against the host: benchmarks of the host set it above the host's threads.
+  int priority = 20;
+  std::optional<double> disconnect_after_s;      ///< close the pty master and exit
   std::optional<double> stop_answering_after_s;  ///< keep the pty open, send nothing
   /// From this time on (0: from the start, --garbage-only) every frame the device
   /// would send goes out as as many random bytes: a link without one valid frame.

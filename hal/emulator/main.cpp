@@ -32,9 +32,10 @@ void installSignalHandlers() {
 
 /// A real device keeps its 1 ms period whatever else runs; on a busy desktop only
 /// a real-time policy comes close. Best effort: without the privilege it runs as is.
-bool tryRealtimeScheduling() {
+bool tryRealtimeScheduling(int priority) {
+  if (priority <= 0) return false;
   sched_param param{};
-  param.sched_priority = 20;
+  param.sched_priority = priority;
   return ::sched_setscheduler(0, SCHED_FIFO, &param) == 0;
 }
 
@@ -73,7 +74,7 @@ int main(int argc, char** argv) {
   }
   std::cout << pty.slavePath() << std::endl;  // endl: the test waits for this line
   EmulatorLoop loop(options, &pty);
-  loop.setRealtime(tryRealtimeScheduling());
+  loop.setRealtime(tryRealtimeScheduling(options.priority));
   const ExitReason reason = loop.run(g_stop);
   pty.close();
   if (!options.link_path.empty()) ::unlink(options.link_path.c_str());

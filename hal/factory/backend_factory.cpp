@@ -19,6 +19,7 @@ std::unique_ptr<HardwareInterface> makeBackend(const std::string& uri,
     case BackendUri::Kind::kSerial: {
       SerialBackendConfig config;
       config.port = parsed->path;
+      config.realtime_priority = context.io_realtime_priority;
       return std::make_unique<SerialBackend>(config);
     }
   }
@@ -27,7 +28,9 @@ std::unique_ptr<HardwareInterface> makeBackend(const std::string& uri,
 
 std::string linkDescription(const HardwareInterface& backend) {
   const auto* serial = dynamic_cast<const SerialBackend*>(&backend);
-  return serial ? serial->linkReason() : std::string();
+  if (serial == nullptr) return {};
+  return serial->linkReason() + (serial->portThreadRealtime() ? "; port thread SCHED_FIFO"
+                                                              : "; port thread normal priority");
 }
 
 }  // namespace cranelab::hal

@@ -15,6 +15,9 @@ namespace cranelab::hal {
 struct BackendContext {
   /// "sim": the simulated crane (parameters, start state, model mismatch, encoders).
   SimulatedCraneConfig simulator;
+  /// "serial:": SCHED_FIFO priority of the port thread, 0 = normal. The session passes the
+  /// loop's, so that the command stream is as timely as the loop that produces it.
+  int io_realtime_priority = 0;
 };
 
 /// The backend `uri` names, not yet configured; nullptr on a bad URI, with *error naming
@@ -23,7 +26,8 @@ std::unique_ptr<HardwareInterface> makeBackend(const std::string& uri,
                                                const BackendContext& context, std::string* error);
 
 /// A line about the link once configured (the serial backend: "connected: device 'NAME'
-/// (id 0x...)", the device's text escaped); empty for backends without one.
+/// (id 0x...); port thread SCHED_FIFO" or "...; port thread normal priority", the device's
+/// text escaped); empty for backends without one.
 std::string linkDescription(const HardwareInterface& backend);
 
 }  // namespace cranelab::hal

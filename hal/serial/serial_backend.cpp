@@ -178,6 +178,10 @@ std::uint64_t SerialBackend::sequenceResyncs() const {
   return shared_->frames_resynced.load(std::memory_order_relaxed);
 }
 
+bool SerialBackend::portThreadRealtime() const {
+  return shared_->realtime.load(std::memory_order_acquire);
+}
+
 std::uint64_t SerialBackend::faultsReceived() const {
   return shared_->faults_received.load(std::memory_order_relaxed);
 }

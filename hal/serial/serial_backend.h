@@ -66,6 +66,8 @@ class SerialBackend final : public HardwareInterface {
   std::uint64_t commandsDropped() const;
   /// Any thread: Fault frames from the device, and the code and detail of the last one.
   std::uint64_t faultsReceived() const;
+  /// Whether the port thread got the SCHED_FIFO priority it was configured with.
+  bool portThreadRealtime() const;
   std::uint16_t lastFaultCode() const;
   std::uint32_t lastFaultDetail() const;
   /// Any thread: frames with a valid CRC but a type protocol v1 does not know. Dropped,

@@ -17,6 +17,10 @@ struct SerialBackendConfig {
   double stale_timeout_s = 0.1;
   int shutdown_timeout_ms = 2000;              ///< bounded wait for the port thread on cleanup()
   std::size_t max_write_backlog_bytes = 2048;  ///< ~130 commands; beyond, commands are dropped
+  /// SCHED_FIFO priority of the port thread, 1..99 (0 = normal scheduling). The loop's own:
+  /// under load a normally scheduled port thread left 24-149 ms gaps in the command stream
+  /// while the real-time loop kept its period (docs/serial-protocol.md 7.2).
+  int realtime_priority = 0;
 };
 
 }  // namespace cranelab

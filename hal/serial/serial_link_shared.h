@@ -52,6 +52,8 @@ struct SerialLinkShared {
   /// last_fault (code << 32 | detail) before this count is raised (release), so a reader
   /// that sees the count (acquire) sees that fault or a later one.
   std::atomic<std::uint64_t> faults_received{0};
+  /// The port thread runs under SCHED_FIFO (SerialBackendConfig::realtime_priority granted).
+  std::atomic<bool> realtime{false};
   std::atomic<std::uint64_t> last_fault{0};
   // Since the last accepted sensor frame (or the handshake): what the stale-frame
   // error says about a silence, "stopped answering" or "no valid frame".

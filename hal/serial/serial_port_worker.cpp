@@ -13,6 +13,7 @@
 
 #include "protocol/encoder_scale.h"
 #include "protocol/printable_text.h"
+#include "runtime/realtime_clock.h"
 
 namespace cranelab {
 namespace {
@@ -74,6 +75,10 @@ void SerialPortWorker::createMembers() {
 }
 
 void SerialPortWorker::start() {
+  // On the port thread itself: QThread's priorities do not reach SCHED_FIFO on Linux.
+  shared_->realtime.store(
+      config_.realtime_priority > 0 && trySetRealtimePriority(config_.realtime_priority),
+      std::memory_order_release);
   createMembers();
   const QString error = openPort();
   if (!error.isEmpty()) {

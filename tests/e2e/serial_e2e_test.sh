@@ -5,10 +5,12 @@
 #   2. With 5 % of the sensor frames corrupted it still does, and the host's corrupted
 #      count matches what the emulator injected.
 #   3. When the emulator disconnects, the loop is in fault with zero PWM within 50 ms.
+# The emulator's watchdog measures wall time (--watchdog wall), as a firmware's does.
 # Runs 1 and 2 allow 250 ms without a sensor frame (host) and without a command (device
 # watchdog): this VM is descheduled for up to ~150 ms at times, and the two processes do
-# not always resume together, which the 20 ms / 50 ms defaults report as faults. Those
-# timeouts themselves are tested elsewhere (tests/runtime, tests/hal) and in run 3.
+# not always resume together, which the 20 ms / 50 ms defaults report as faults
+# (tests/bench/link_load_bench.sh measures it). Those timeouts themselves are tested
+# elsewhere (tests/runtime, tests/hal) and in run 3.
 # usage: serial_e2e_test.sh CRANELAB CRANELAB_EMULATOR
 set -u
 cranelab=$1 emulator=$2
@@ -39,7 +41,7 @@ final() { sed -n 's/^final: x \([-0-9.]*\) m .*theta \([-0-9.]*\) deg.*/\1 \2/p'
 near() { python3 -c "import sys; x,t=map(float,'$1'.split()); sys.exit(0 if abs(x-0.3)<0.005 and abs(t-135)<0.5 else 1)"; }
 
 # 1. A clean link.
-start_emulator clean --duration 20 --watchdog-ms 250
+start_emulator clean --duration 20 --watchdog wall --watchdog-ms 250
 "$cranelab" run --backend "serial:$pty" --duration 11 --sensor-timeout-ms 250 --record "$work/clean.csv" >"$work/clean.out" 2>&1
 rc=$?
 kill -INT "$emu_pid" 2>/dev/null; wait "$emu_pid"
@@ -48,7 +50,7 @@ check "clean link: ISMC reaches x 0.3 m, theta 135 deg (got $(final clean))" $(n
 
 # 2. 5 % corrupted sensor frames. The emulator is stopped as soon as the run ends, so
 #    both count over nearly the same frames (a few may be in flight at either end).
-start_emulator noisy --duration 20 --watchdog-ms 250 --corrupt-fraction 0.05 --seed 7
+start_emulator noisy --duration 20 --watchdog wall --watchdog-ms 250 --corrupt-fraction 0.05 --seed 7
 "$cranelab" run --backend "serial:$pty" --duration 11 --sensor-timeout-ms 250 >"$work/noisy.out" 2>&1
 rc=$?
 kill -INT "$emu_pid" 2>/dev/null; wait "$emu_pid"

@@ -11,6 +11,7 @@
 #include "emulated_device.h"
 #include "emulator_options.h"
 #include "fault_injector.h"
+#include "gap_histogram.h"
 #include "protocol/stream_decoder.h"
 #include "runtime/hardware_interface.h"
 
@@ -22,6 +23,31 @@ using protocol::Frame;
 std::string parse(std::vector<const char*> args, EmulatorOptions* out) {
   args.insert(args.begin(), "cranelab-emulator");
   return parseEmulatorOptions(static_cast<int>(args.size()), args.data(), out);
+}
+
+// The command stream's gaps as the device sees them (tests/bench/link_load_bench.sh).
+TEST(GapHistogram, QuantilesRoundUpToTheBinAndTheMaximumIsExact) {
+  emulator::GapHistogram h;
+  EXPECT_EQ(h.percentileUs(0.5), 0u);
+  std::uint64_t t = 5'000'000;
+  for (int i = 0; i < 1000; ++i) h.add(t += 1000);  // 999 gaps of exactly 1 ms
+  h.add(t += 1050);                                 // one of 1.05 ms
+  h.add(t += 1);                                    // and one of 1 us, in the lowest bin
+  for (int i = 0; i < 8; ++i) h.add(t += 30'123);   // 8 stalls of 30.123 ms
+  EXPECT_EQ(h.count(), 1009u);
+  EXPECT_EQ(h.percentileUs(0.0005), 10u) << "1 us rounds up to the 10 us bin";
+  EXPECT_EQ(h.percentileUs(0.5), 1000u) << "1 ms is reported as 1000 us, not the next bin";
+  EXPECT_EQ(h.percentileUs(0.99), 1000u) << "1000 of 1009 gaps are at most 1 ms";
+  EXPECT_EQ(h.percentileUs(0.992), 1050u) << "the 1000th gap: 1.05 ms";
+  EXPECT_EQ(h.percentileUs(0.995), 30'123u) << "in the stalls: never above the largest gap";
+  EXPECT_EQ(h.maxUs(), 30'123u);
+  h.restart();
+  h.add(t + 10'000'000);  // after a handshake: the 10 s across it is not a gap
+  EXPECT_EQ(h.count(), 1009u);
+  EXPECT_EQ(h.maxUs(), 30'123u);
+  h.add(t + 10'000'000 + 5'000'000);  // a gap beyond the last bin still counts, exactly
+  EXPECT_EQ(h.maxUs(), 5'000'000u);
+  EXPECT_EQ(h.percentileUs(1.0), 5'000'000u);
 }
 
 TEST(EmulatorOptions, ParsesEveryOption) {
@@ -43,6 +69,20 @@ TEST(EmulatorOptions, ParsesEveryOption) {
   EXPECT_EQ(o.link_path, "/tmp/x");
   EXPECT_FALSE(o.garbage_after_s);
   EXPECT_FALSE(o.firmware_text);
+  EXPECT_EQ(o.priority, 20) << "the default";
+}
+
+TEST(EmulatorOptions, PriorityIsAnIntegerFrom0To99) {
+  EmulatorOptions o;
+  ASSERT_EQ(parse({"--priority", "60"}, &o), "");
+  EXPECT_EQ(o.priority, 60);
+  ASSERT_EQ(parse({"--priority", "0"}, &o), "");
+  EXPECT_EQ(o.priority, 0);
+  for (const char* bad : {"100", "-1", "fifty", "2.5"}) {
+    const std::string error = parse({"--priority", bad}, &o);
+    EXPECT_NE(error.find("--priority"), std::string::npos) << bad << ": " << error;
+    EXPECT_NE(error.find("[0, 99]"), std::string::npos) << bad << ": " << error;
+  }
 }
 
 TEST(EmulatorOptions, ParsesTheLinkGarbageAndFirmwareTextOptions) {
