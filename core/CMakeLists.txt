@@ -39,11 +39,22 @@ add_library(cranelab_core STATIC
 )
 target_include_directories(cranelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cranelab_core PUBLIC Eigen3::Eigen)
-# The numerics at -O3 in the optimised builds (RelWithDebInfo is -O2): 9 % fewer instructions
-# per simulated step (callgrind on tests/bench/simulate_bench). It changes no result:
-# without -ffast-math GCC keeps every floating-point operation and its order, and the
-# baseline x86-64 has no FMA to contract into (tests/bench/simulate_speed.sh compares CSVs).
-target_compile_options(cranelab_core PRIVATE $<$<CONFIG:RelWithDebInfo,Release>:-O3>)
+# The files of a simulation step at -O3 in the optimised builds (RelWithDebInfo is -O2): 9 %
+# fewer instructions per simulated step (callgrind on tests/bench/simulate_bench). It changes
+# no result: without -ffast-math GCC keeps every floating-point operation and its order, and
+# the baseline x86-64 has no FMA to contract into (tests/bench/simulate_speed.sh compares
+# CSVs). Only these files, and not in the sanitizer builds: at -O3 under ASan the dense
+# Eigen algebra of riccati.cpp and stability.cpp took minutes and GBs to compile.
+if(NOT CRANELAB_SANITIZE AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set_source_files_properties(
+    dynamics/forward_dynamics.cpp dynamics/friction.cpp dynamics/lagrange_model.cpp
+    dynamics/lu4.cpp dynamics/paper_model.cpp dynamics/plant_model.cpp dynamics/stiction.cpp
+    dynamics/actuator.cpp sim/closed_loop_simulation.cpp sim/closed_loop_step.cpp sim/plant.cpp
+    sim/simulated_crane.cpp control/sliding_mode_controller.cpp control/sliding_mode_plugin.cpp
+    control/reduced_dynamics.cpp trajectory/reference_generator.cpp
+    analysis/move_metrics_accumulator.cpp
+    PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:RelWithDebInfo,Release>:-O3>")
+endif()
 set_target_properties(cranelab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The real-time runtime (control loop, estimator, telemetry, safety): cranelab_runtime.
