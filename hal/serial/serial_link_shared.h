@@ -48,6 +48,8 @@ struct SerialLinkShared {
   std::atomic<std::uint64_t> frames_resynced{0};
   std::atomic<std::uint64_t> frames_sent{0};
   std::atomic<std::uint64_t> commands_dropped{0};  ///< write backlog full
+  /// Writes the OS refused for now (EAGAIN: its buffer full); kept in Qt's buffer.
+  std::atomic<std::uint64_t> writes_would_block{0};
   /// Fault frames from the device. The last one's code and detail are stored in
   /// last_fault (code << 32 | detail) before this count is raised (release), so a reader
   /// that sees the count (acquire) sees that fault or a later one.

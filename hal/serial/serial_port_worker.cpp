@@ -43,6 +43,13 @@ bool isHangUpErrno(int e) {
   return e == EIO || e == ENXIO || e == ENOTTY;
 }
 
+/// Whether a failed write only found the OS's buffer full: errno EAGAIN/EWOULDBLOCK, or
+/// Qt's text for it when errno was overwritten since.
+bool isWouldBlock(int e, const QString& qt_text) {
+  return e == EAGAIN || e == EWOULDBLOCK ||
+         qt_text == QString::fromLocal8Bit(std::strerror(EAGAIN));
+}
+
 /// Whether poll() reports a hang-up on the port's descriptor right now.
 bool pollHangUp(int fd) {
   if (fd < 0) return false;
@@ -203,6 +210,16 @@ void SerialPortWorker::onReadyRead() {
 
 void SerialPortWorker::onError(QSerialPort::SerialPortError error) {
   const int errno_value = errno;  // of the failed call that raised the error, if any
+  // Qt reports a write's EAGAIN as a ResourceError (its errno mapping), or a WriteError.
+  const bool write_side = error == QSerialPort::WriteError || error == QSerialPort::ResourceError;
+  if (write_side && isWouldBlock(errno_value, port_->errorString())) {
+    // The OS's buffer is full (a device that does not read, a slow emulated UART): not a
+    // lost link. The bytes stay in Qt's buffer and the next send() flushes them; beyond
+    // max_write_backlog_bytes new commands are dropped (docs/serial-protocol.md 7.2).
+    port_->clearError();
+    shared_->writes_would_block.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
   const bool fatal = error == QSerialPort::ReadError || error == QSerialPort::ResourceError ||
                      error == QSerialPort::WriteError;
   if (!fatal || !port_->isOpen()) return;  // e.g. no DTR on a pty; repeats after close
@@ -294,6 +311,7 @@ void SerialPortWorker::send(const protocol::Frame& frame) {
   // rather than let stale commands pile up behind it.
   if (static_cast<std::size_t>(port_->bytesToWrite()) > config_.max_write_backlog_bytes) {
     shared_->commands_dropped.fetch_add(1, std::memory_order_relaxed);
+    port_->flush();  // and retry the backlog: after an EAGAIN nothing else would (onError)
     return;
   }
   protocol::WireBuffer wire{};

@@ -59,7 +59,7 @@ void ScriptedDevice::tick() {
   time_us_ += 1000;
   std::vector<std::uint8_t> out;
   std::array<std::uint8_t, 4096> buffer{};
-  for (;;) {
+  while (!reading_paused_.load()) {
     const ssize_t n = ::read(pty_.master(), buffer.data(), buffer.size());
     if (n <= 0) break;  // EAGAIN: nothing more now
     std::span<const std::uint8_t> input(buffer.data(), static_cast<std::size_t>(n));

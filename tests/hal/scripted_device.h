@@ -41,6 +41,9 @@ class ScriptedDevice {
   /// A frame of type `type` with a valid CRC and `payload`, COBS-encoded and delimited.
   static std::vector<std::uint8_t> rawFrame(std::uint8_t type,
                                             const std::vector<std::uint8_t>& payload);
+  /// While paused the device reads nothing from the pty (a device whose receive path
+  /// stalls): the host's writes fill the pty's buffer. It keeps sending sensor frames.
+  void pauseReading(bool paused) { reading_paused_.store(paused); }
   bool linked() const { return linked_.load(); }
   std::uint64_t commandsReceived() const { return commands_.load(); }
 
@@ -53,6 +56,7 @@ class ScriptedDevice {
   std::atomic<std::uint32_t> flags_{0};
   std::atomic<bool> linked_{false};
   std::atomic<bool> stop_{false};
+  std::atomic<bool> reading_paused_{false};
   std::atomic<std::uint64_t> commands_{0};
   std::mutex mutex_;
   std::vector<std::uint8_t> pending_;  ///< injected bytes, under mutex_

@@ -584,6 +584,31 @@ TEST(SerialBackend, UnexpectedValidFramesFromTheDeviceAreIgnored) {
   EXPECT_EQ(backend.unknownFrameTypes(), 0u);
 }
 
+// A device that stops reading fills the pty's buffer: the host's writes then fail with
+// EAGAIN, which is a full buffer, not a lost link (it ended runs as "disconnected:
+// Resource temporarily unavailable"). Commands queue in the backlog, and then are dropped.
+TEST(SerialBackend, AFullWriteBufferIsNotALostLink) {
+  ScriptedDevice device;
+  ASSERT_FALSE(device.path().empty());
+  SerialBackend backend(tolerantConfigFor(device.path()));
+  ASSERT_TRUE(backend.configure().ok()) << backend.linkReason();
+  const std::string linked = backend.linkReason();
+  ASSERT_TRUE(backend.activate().ok());
+  const auto small_duty = [](double) { return Vec2(0.05, 0.0); };
+  device.pauseReading(true);
+  const auto steps =
+      runLoop(backend, 2.0, never, small_duty);  // 2000 commands, ~30 kB: beyond the pty's buffer
+  EXPECT_TRUE(std::none_of(steps.begin(), steps.end(), isError)) << steps.back().result.reason;
+  EXPECT_EQ(backend.linkState(), LinkState::kConnected) << backend.linkReason();
+  EXPECT_EQ(backend.linkReason(), linked);
+  EXPECT_GT(backend.commandsDropped(), 0u) << "the backlog bound drops the newest commands";
+  const std::uint64_t before = device.commandsReceived();
+  device.pauseReading(false);  // the device reads again: the queued commands arrive
+  const auto after = runLoop(backend, 0.5, never, small_duty);
+  EXPECT_TRUE(std::none_of(after.begin(), after.end(), isError)) << after.back().result.reason;
+  EXPECT_GT(device.commandsReceived(), before + 100);
+}
+
 // Item 8: a hang-up before the HelloAck is named as one too, not with the OS's text.
 TEST(SerialBackend, AHangUpDuringTheHandshakeIsNamedAsSuch) {
   // No valid frame (so no HelloAck) ever goes out; the pty is closed after 200 ms, within
