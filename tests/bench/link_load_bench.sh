@@ -44,8 +44,10 @@ done
 "$cranelab" run --backend "serial:$pty" --priority "$priority" --duration "$duration" \
   >"$work/run.out" 2>&1
 rc=$?
-kill "${busy[@]}" 2>/dev/null
-wait "${busy[@]}" 2>/dev/null
+if ((${#busy[@]} > 0)); then  # (a bare `wait` would wait for the emulator too)
+  kill "${busy[@]}" 2>/dev/null
+  wait "${busy[@]}" 2>/dev/null
+fi
 kill -INT "$emu" 2>/dev/null
 wait "$emu"
 
