@@ -23,7 +23,7 @@ if(CRANELAB_FIRMWARE_IMAGES AND CRANELAB_QEMU_ARM AND Python3_Interpreter_FOUND 
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/qemu_e2e.py ${mode}
                      --qemu ${CRANELAB_QEMU_ARM} --elf ${CRANELAB_FIRMWARE_QEMU_ELF}
                      --cranelab $<TARGET_FILE:cranelab>)
-    set_tests_properties(firmware.${name} PROPERTIES LABELS "firmware;e2e" TIMEOUT 120
+    set_tests_properties(firmware.${name} PROPERTIES LABELS "firmware;e2e" TIMEOUT 240
                          RUN_SERIAL TRUE)
   endforeach()
 else()

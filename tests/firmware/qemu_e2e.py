@@ -327,6 +327,47 @@ def test_ismc(a, qemu, work, checks):
     check_reaches_target(checks, "ismc", out, rc, csv)
 
 
+REST_WITHIN_SIM_S = 10   # the jib, cut at full speed, coasts ~2 s; the trolley less
+REST_COUNTS_PER_SIM_S = 50
+
+
+class Status:
+    """One `event=status` line of the firmware's log (hal/firmware/qemu/netduinoplus2.cpp)."""
+    PATTERN = re.compile(r"fw t_us=(\d+) event=status .*tripped=(\d) .*sim_steps=(\d+) .*"
+                         r"counts=(-?\d+),(-?\d+),.* pwm=(\d+),(\d+)")
+
+    def __init__(self, m):
+        self.t_us = int(m.group(1))
+        self.tripped = m.group(2) == "1"
+        self.sim_steps = int(m.group(3))   # 1 ms steps of the crane simulated on the chip
+        self.counts = (int(m.group(4)), int(m.group(5)))
+        self.pwm = (int(m.group(6)), int(m.group(7)))
+
+
+def statuses_after(log, t_us):
+    return [s for s in (Status(m) for m in Status.PATTERN.finditer(log)) if s.t_us > t_us]
+
+
+def at_rest(a, b):
+    """Less than REST_COUNTS_PER_SIM_S counts per simulated second on both axes from a to b."""
+    sim_s = max(b.sim_steps - a.sim_steps, 1) / 1000.0
+    return all(abs(b.counts[i] - a.counts[i]) < REST_COUNTS_PER_SIM_S * sim_s for i in (0, 1))
+
+
+def wait_until_at_rest(qemu, start, expiry_us, wall_timeout_s=45):
+    """The status lines after the expiry, until two in a row show the crane at rest or the
+    simulated crane has run REST_WITHIN_SIM_S seconds past the expiry (or the wall timeout)."""
+    deadline = time.time() + wall_timeout_s
+    while True:
+        late = statuses_after(qemu.log()[start:], expiry_us)
+        if len(late) >= 2 and (at_rest(late[-2], late[-1]) or
+                               late[-1].sim_steps - late[0].sim_steps >= REST_WITHIN_SIM_S * 1000):
+            return late
+        if time.time() > deadline:
+            return late
+        time.sleep(0.2)
+
+
 def test_watchdog(a, qemu, work, checks, then_reconnect=False):  # noqa: C901 (one story)
     csv = os.path.join(work, "killed.csv")
     start = len(qemu.log())
@@ -363,22 +404,25 @@ def test_watchdog(a, qemu, work, checks, then_reconnect=False):  # noqa: C901 (o
                  "gap %.3f ms, checks %.3f ms apart" % (gap_us / 1000, (gap_us - prev_gap_us) / 1000))
     checks.check("watchdog: duty and PWM zero at the expiry",
                  all(m.group(i) == "0" for i in (6, 7, 8, 9)))
-    # The status lines after it: PWM stays zero, the crane brakes to rest (no duty).
-    time.sleep(2.5)
-    after = qemu.log()[before_kill:]
-    status = re.findall(r"fw t_us=(\d+) event=status .*tripped=(\d) .*counts=(-?\d+),(-?\d+),.* pwm=(\d+),(\d+)", after)
-    late = [s for s in status if int(s[0]) > t_us]
+    # The status lines after it (one a device second): PWM stays zero and the undriven crane
+    # brakes to rest. Waited for on the device's own clock and the simulated crane's steps,
+    # not the host's: a loaded host runs QEMU, and the crane simulated on the chip, slower
+    # than the wall clock (the CI machine ran ~570 simulated ms per device second).
+    late = wait_until_at_rest(qemu, before_kill, t_us)
     checks.check("watchdog: status lines after the expiry", len(late) >= 2, "%d lines" % len(late))
     if len(late) >= 2:
-        checks.check("watchdog: still tripped, PWM zero", all(s[1] == "1" and s[4] == "0" and s[5] == "0" for s in late))
+        checks.check("watchdog: still tripped, PWM zero",
+                     all(s.tripped and s.pwm == (0, 0) for s in late))
         # Undriven, the axes brake to rest (back-EMF, friction); the swinging payload may
         # still nudge them by a few counts. A driven axis moved thousands of counts a
-        # second during the move.
+        # second during the move; it coasts for a while after the PWM is cut.
         a1, b1 = late[-2], late[-1]
-        dx, dtheta = abs(int(b1[2]) - int(a1[2])), abs(int(b1[3]) - int(a1[3]))
-        checks.check("watchdog: the trolley and the jib (nearly) at rest, < 50 counts in a second",
-                     dx < 50 and dtheta < 50,
-                     "counts x %s -> %s, theta %s -> %s" % (a1[2], b1[2], a1[3], b1[3]))
+        checks.check("watchdog: the trolley and the jib come to rest (< 50 counts in a simulated "
+                     "second) within %d simulated seconds of the expiry" % REST_WITHIN_SIM_S,
+                     at_rest(a1, b1),
+                     "counts x %d -> %d, theta %d -> %d over %d simulated ms"
+                     % (a1.counts[0], b1.counts[0], a1.counts[1], b1.counts[1],
+                        b1.sim_steps - a1.sim_steps))
     if not then_reconnect:
         return
     # A new host: it sends a Hello, and its commands start at 0 again (issue 12, item 1: a
