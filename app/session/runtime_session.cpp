@@ -65,7 +65,7 @@ bool RuntimeSession::launch(std::unique_ptr<HardwareInterface> backend, std::str
 
 hal::BackendContext RuntimeSession::backendContext() const {
   return {simulatedCrane(config_, simulator_options_, config_.simulator_initial),
-          config_.loop.realtime_priority};
+          config_.loop.realtime_priority, parameters_.limits.sensor_timeout_s};
 }
 
 bool RuntimeSession::connect(const std::string& backend_uri, std::string* error) {

@@ -1,5 +1,7 @@
 #include "factory/backend_factory.h"
 
+#include <algorithm>
+
 #include "factory/backend_uri.h"
 #include "serial/serial_backend.h"
 #include "sim/simulator_backend.h"
@@ -20,6 +22,7 @@ std::unique_ptr<HardwareInterface> makeBackend(const std::string& uri,
       SerialBackendConfig config;
       config.port = parsed->path;
       config.realtime_priority = context.io_realtime_priority;
+      config.stale_timeout_s = std::max(config.stale_timeout_s, context.sensor_timeout_s);
       return std::make_unique<SerialBackend>(config);
     }
   }

@@ -18,6 +18,10 @@ struct BackendContext {
   /// "serial:": SCHED_FIFO priority of the port thread, 0 = normal. The session passes the
   /// loop's, so that the command stream is as timely as the loop that produces it.
   int io_realtime_priority = 0;
+  /// The loop's sensor timeout (SafetyLimits::sensor_timeout_s) at connect: the serial
+  /// backend's stale-frame error comes no earlier than that (nor than its own 100 ms), so
+  /// that `--sensor-timeout-ms 250` means 250 ms.
+  double sensor_timeout_s = 0.0;
 };
 
 /// The backend `uri` names, not yet configured; nullptr on a bad URI, with *error naming

@@ -66,6 +66,8 @@ class SerialBackend final : public HardwareInterface {
   std::uint64_t commandsDropped() const;
   /// Any thread: Fault frames from the device, and the code and detail of the last one.
   std::uint64_t faultsReceived() const;
+  /// After more than this many seconds without a fresh sensor frame, read() is an error.
+  double staleTimeout() const { return config_.stale_timeout_s; }
   /// Whether the port thread got the SCHED_FIFO priority it was configured with.
   bool portThreadRealtime() const;
   std::uint16_t lastFaultCode() const;

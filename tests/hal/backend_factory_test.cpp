@@ -5,6 +5,7 @@
 
 #include "factory/backend_uri.h"
 #include "runtime/simulated_hardware.h"
+#include "serial/serial_backend.h"
 
 namespace cranelab::hal {
 namespace {
@@ -54,6 +55,19 @@ TEST(BackendFactory, SerialPathIsASerialBackendWithoutSimulatorExtras) {
   ASSERT_NE(backend, nullptr) << error;
   EXPECT_EQ(backend->name(), "serial:/dev/ttyACM9");
   EXPECT_EQ(simulatedHardware(backend.get()), nullptr);
+}
+
+TEST(BackendFactory, TheSerialStaleErrorComesNoEarlierThanTheLoopsSensorTimeout) {
+  std::string error;
+  BackendContext context;
+  for (const auto& [sensor_timeout_s, stale_s] :
+       {std::pair{0.0, 0.1}, std::pair{0.02, 0.1}, std::pair{0.25, 0.25}, std::pair{1.0, 1.0}}) {
+    context.sensor_timeout_s = sensor_timeout_s;
+    const auto backend = makeBackend("serial:/dev/ttyACM9", context, &error);
+    const auto* serial = dynamic_cast<const SerialBackend*>(backend.get());
+    ASSERT_NE(serial, nullptr) << error;
+    EXPECT_DOUBLE_EQ(serial->staleTimeout(), stale_s) << sensor_timeout_s;
+  }
 }
 
 TEST(BackendFactory, ABadUriMakesNoBackendAndSaysWhy) {
