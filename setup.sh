@@ -13,7 +13,7 @@ PACKAGES=(cmake g++ make ccache pkg-config libeigen3-dev
   qt6-base-dev qt6-charts-dev qt6-serialport-dev qt6-svg-dev libqt6opengl6-dev libopenscenegraph-dev
   libgtest-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri imagemagick socat
   librsvg2-bin help2man dpkg-dev file desktop-file-utils appstream debootstrap
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev libmatio-dev zlib1g-dev python3-scipy
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
 JOBS=$(nproc)
 

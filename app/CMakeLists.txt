@@ -8,32 +8,43 @@
 # `simulate --duration 300`); exec() keeps the process, its signals and its exit status.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Widgets)
 include(GNUInstallDirs)
+# `cranelab export --to mat`: libmatio (Debian libmatio-dev) writes the MAT files; zlib checks
+# them before they replace anything (libmatio does not check its own writes).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+find_package(ZLIB REQUIRED)
 
 add_library(cranelab_cli STATIC
   cli/argument_parser.cpp
   cli/command_dispatch.cpp
   cli/compare_command.cpp
   cli/controller_options.cpp
+  cli/export_command.cpp
   cli/params_command.cpp
   cli/run_command.cpp
   cli/simulate_command.cpp
   cli/simulation_summary.cpp
   config/json_file.cpp
   config/gains_json.cpp
+  config/experiment_json.cpp
   config/parameters_json.cpp
   config/resource_paths.cpp
   output/atomic_file.cpp
   output/report_json.cpp
+  output/experiment_events_json.cpp
   output/row_file.cpp
   output/trajectory_csv.cpp
+  recording/recording_file.cpp
   recording/run_recorder.cpp
   session/runtime_session.cpp
   session/session_simulator_controls.cpp
+  session/session_experiment_controls.cpp
   signals/stop_signals.cpp
 )
 target_include_directories(cranelab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cranelab_cli PUBLIC cranelab_core cranelab_runtime cranelab_hal_factory
                                           cranelab_ui_runtime_link Qt6::Core)
+target_link_libraries(cranelab_cli PRIVATE PkgConfig::MATIO ZLIB::ZLIB)
 target_compile_definitions(cranelab_cli PRIVATE CRANELAB_VERSION="${PROJECT_VERSION}")
 add_library(cranelab_app STATIC
   gui/drawing_ab_benchmark.cpp

@@ -36,6 +36,8 @@ add_library(cranelab_core STATIC
   analysis/metrics.cpp
   analysis/comparison.cpp
   analysis/move_metrics_accumulator.cpp
+  experiment/experiment.cpp
+  experiment/experiment_sequencer.cpp
 )
 target_include_directories(cranelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cranelab_core PUBLIC Eigen3::Eigen)

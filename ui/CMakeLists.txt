@@ -21,6 +21,7 @@ add_library(cranelab_ui STATIC
   panels/recording_banner.cpp
   panels/run_controls.cpp
   panels/simulator_panel.cpp
+  panels/experiment_panel.cpp
   plots/history_decimator.cpp
   plots/history_level.cpp
   plots/line_pieces.cpp

@@ -27,6 +27,7 @@
 
 #include "emergency_stop_keys.h"
 #include "panels/connection_panel.h"
+#include "panels/experiment_panel.h"
 #include "panels/metrics_panel.h"
 #include "panels/recording_banner.h"
 #include "panels/run_controls.h"
@@ -162,8 +163,10 @@ void MainWindow::buildDocks() {
   connection_ = new ConnectionPanel;
   metrics_ = new MetricsPanel;
   simulator_ = new SimulatorPanel;
+  experiment_ = new ExperimentPanel;
   column->addWidget(connection_);
   column->addWidget(metrics_);
+  column->addWidget(experiment_);
   column->addWidget(simulator_);
   column->addStretch(1);
   auto* left_scroll = new QScrollArea;  // scrolls instead of pushing the window off a laptop screen
@@ -185,6 +188,7 @@ void MainWindow::buildDocks() {
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   plots_->addExportActions(file);  // PNG… (Ctrl+E, 1×–4×), SVG…, visible window as CSV…
+  file->addAction(tr("Open experiment…"), this, &MainWindow::openExperiment);
   file->addAction(tr("Open recordings folder"), this, &MainWindow::openRecordingFolder);
   file->addAction(tr("Recording folder…"), this, &MainWindow::chooseRecordingFolder);
   record_runs_ = file->addAction(tr("Record runs"));
@@ -247,6 +251,9 @@ void MainWindow::wireSignals() {
     move_.notePush();  // the move's metrics stop at the push (section 10 of gui.md)
   });
   connect(simulator_, &SimulatorPanel::optionsChanged, this, &MainWindow::applySimulatorOptions);
+  connect(experiment_, &ExperimentPanel::openRequested, this, &MainWindow::openExperiment);
+  connect(experiment_, &ExperimentPanel::runRequested, this, &MainWindow::runExperiment);
+  connect(experiment_, &ExperimentPanel::abortRequested, this, &MainWindow::emergencyStop);
   connect(simulator_, &SimulatorPanel::resetCraneRequested, this, [this] {
     std::string error = "not connected to the simulator";
     SimulatorControls* sim = link_.simulatorControls();
@@ -483,6 +490,7 @@ void MainWindow::onStatusTick() {
   const bool drives_on = s.state == LoopState::kRunning || s.state == LoopState::kStopping;
   simulator_->setRunning(drives_on);
   tuning_->setDrivesOn(drives_on);  // parameters that are not live wait for the drives off
+  showExperiment(connected, s.state == LoopState::kIdle);
   showFaultOnce(s);
   if (move_.hasData() && (s.state == LoopState::kRunning || last_state_ == LoopState::kRunning))
     metrics_->showMetrics(move_.metrics(), move_.elapsed());
@@ -498,6 +506,39 @@ void MainWindow::onStatusTick() {
           .arg(plot_fps_, 0, 'f', 0)
           .arg(fps3d, 0, 'f', 0));
   showRecordingState();
+}
+
+void MainWindow::showExperiment(bool connected, bool idle) {
+  ExperimentControls* controls = link_.experimentControls();
+  experiment_->display(controls ? controls->progress() : ExperimentProgress{},
+                       connected && controls != nullptr, idle);
+}
+
+bool MainWindow::loadExperiment(const QString& path) {
+  ExperimentControls* controls = link_.experimentControls();
+  std::string error = "this link runs no experiments";
+  const bool ok = controls && controls->load(path.toStdString(), &error);
+  experiment_->showProblem(ok ? QString() : QString::fromStdString(error));
+  showExperiment(link_.connected(), link_.status().state == LoopState::kIdle);
+  return ok;
+}
+
+void MainWindow::runExperiment() {
+  ExperimentControls* controls = link_.experimentControls();
+  std::string error = "this link runs no experiments";
+  if (controls && controls->run(&error)) {
+    experiment_->showProblem({});
+    move_ = MoveTracker{};  // the experiment's moves are its own
+    return;
+  }
+  experiment_->showProblem(tr("Not started: %1").arg(QString::fromStdString(error)));
+}
+
+void MainWindow::openExperiment() {
+  const QString path =
+      QFileDialog::getOpenFileName(this, tr("Open experiment"), options_.experiments_folder,
+                                   tr("Experiment files (*.json);;All files (*)"));
+  if (!path.isEmpty()) loadExperiment(path);
 }
 
 void MainWindow::showFaultOnce(const LoopStatus& s) {

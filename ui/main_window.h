@@ -27,6 +27,7 @@ class RecordingBanner;
 class MetricsPanel;
 class RunControls;
 class SimulatorPanel;
+class ExperimentPanel;
 
 struct MainWindowOptions {
   bool with_3d_view = true;       ///< false where no GL is available (offscreen tests)
@@ -42,7 +43,8 @@ struct MainWindowOptions {
   /// session's simulator and controller.
   CraneParameters crane;
   ModelKind nominal_model = ModelKind::kPaper;  ///< the controller's nominal model
-  QString crane_source;  ///< where `crane` came from (a file); empty: the built-in set
+  QString crane_source;        ///< where `crane` came from (a file); empty: the built-in set
+  QString experiments_folder;  ///< where Open experiment… starts (the shipped examples)
 };
 
 class MainWindow : public QMainWindow {
@@ -54,6 +56,7 @@ class MainWindow : public QMainWindow {
 
   TuningPanel* tuningPanel() const { return tuning_; }
   SimulatorPanel* simulatorPanel() const { return simulator_; }
+  ExperimentPanel* experimentPanel() const { return experiment_; }
   RunControls* runControls() const { return run_; }
   LivePlotPanel* plots() const { return plots_; }
   CraneView3D* view3d() const { return view3d_; }
@@ -83,6 +86,11 @@ class MainWindow : public QMainWindow {
  public slots:
   void startRun();
   void emergencyStop();
+  /// The Experiment panel's actions: load a file (false, with the reason shown, if it
+  /// cannot be used), run the loaded one (refusals shown in the panel), and ask for a file.
+  bool loadExperiment(const QString& path);
+  void runExperiment();
+  void openExperiment();
   void exportPlots(const QString& path = {});
   void showAbout();
 
@@ -118,6 +126,7 @@ class MainWindow : public QMainWindow {
   void onFrame();
   void showPoseIn3d();
   void onStatusTick();
+  void showExperiment(bool connected, bool idle);
   void showFaultOnce(const LoopStatus& s);
   void measureFrameRate();
 
@@ -130,6 +139,7 @@ class MainWindow : public QMainWindow {
   ConnectionPanel* connection_ = nullptr;
   MetricsPanel* metrics_ = nullptr;
   SimulatorPanel* simulator_ = nullptr;
+  ExperimentPanel* experiment_ = nullptr;
   SimulatorOptions simulator_applied_;  ///< what the simulator runs with; a refusal reverts to it
   QLabel* fault_banner_ = nullptr;
   QLabel* status_label_ = nullptr;

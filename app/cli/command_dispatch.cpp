@@ -1,6 +1,7 @@
 #include "cli/command_dispatch.h"
 
 #include "cli/compare_command.h"
+#include "cli/export_command.h"
 #include "cli/params_command.h"
 #include "cli/run_command.h"
 #include "cli/simulate_command.h"
@@ -20,6 +21,7 @@ void printHelp(std::ostream& out) {
       << "  run        the real-time loop, headless, on the simulator or a serial device\n"
       << "  params     write the built-in crane parameter set as JSON\n"
       << "  compare    the controller comparison of docs/comparison.md\n"
+      << "  export     a recording or simulation CSV as a MATLAB file (--to mat)\n"
       << "  --version  print the version\n"
       << "With no command, cranelab opens the GUI.\n"
       << "'cranelab COMMAND --help' lists a command's options.\n";
@@ -34,6 +36,7 @@ int dispatch(const std::vector<std::string>& args, std::ostream& out, std::ostre
   if (command == "params") return runParams(rest, out, err);
   if (command == "run") return runRealTime(rest, out, err);
   if (command == "compare") return runCompare(rest, out, err);
+  if (command == "export") return runExport(rest, out, err);
   if (command == "--help" || command == "-h" || command == "help") {
     printHelp(out);
     return 0;
@@ -43,7 +46,7 @@ int dispatch(const std::vector<std::string>& args, std::ostream& out, std::ostre
     return 0;
   }
   err << "cranelab: unknown command '" << command
-      << "' (expected gui, simulate, run, params, compare, --help or --version)\n";
+      << "' (expected gui, simulate, run, params, compare, export, --help or --version)\n";
   return 2;
 }
 

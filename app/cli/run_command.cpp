@@ -3,12 +3,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <thread>
 
 #include <QCoreApplication>
 
 #include "cli/argument_parser.h"
 #include "cli/controller_options.h"
+#include "config/experiment_json.h"
 #include "config/json_file.h"
 #include "output/row_file.h"
 #include "recording/run_recorder.h"
@@ -22,7 +24,7 @@
 
 namespace cranelab::cli {
 namespace {
-constexpr int kExitFault = 4, kExitRecordingFailed = 5;
+constexpr int kExitFault = 4, kExitRecordingFailed = 5, kExitExperimentAborted = 6;
 using app::kExitInterrupted;
 struct RunOptions {
   hal::BackendUri backend;  ///< default: the simulator
@@ -30,7 +32,9 @@ struct RunOptions {
   std::string record_path;
   /// The simulator's start (the backend sim only): its swing and velocities can be set.
   CraneState simulator_initial = app::simulatorStart();
-  double duration_s = 0.0;  ///< 0: until interrupted
+  double duration_s = 0.0;  ///< 0: until interrupted (or the experiment's end)
+  std::string experiment_path;
+  std::string command = "cranelab run";  ///< in messages
   bool free_run = false;
   int priority = 0;
   bool help = false;
@@ -54,7 +58,14 @@ RunOptions parseRunOptions(const std::vector<std::string>& args) {
               o.params.setpoint[1] =
                   units::radians(parseNumber(f, v, -180, 180, "degrees in [-180, 180]"));
             });
-  ap.option("--duration", "S", "run time in s, (0, 86400] (default: until Ctrl-C)",
+  ap.option("--experiment", "FILE.json",
+            "run an experiment file (docs/experiments.md), or a shipped one by name (e.g. "
+            "student-demo); the run ends with it",
+            [&](const std::string& f, const std::string& v) {
+              o.experiment_path = config::resolveExperimentPath(parsePath(f, v));
+            });
+  ap.option("--duration", "S",
+            "run time in s, (0, 86400] (default: until Ctrl-C, or the experiment's end)",
             [&](const std::string& f, const std::string& v) {
               o.duration_s = parseNumber(f, v, 1e-3, 86400, "seconds in (0, 86400]");
             });
@@ -108,18 +119,56 @@ void printStatistics(std::ostream& out, const LoopStatus& s, const LinkCounters&
   out << line;
 }
 
-/// Drains telemetry until the duration has passed, a fault latched, the recording failed or
-/// a signal came. Returns the last state seen.
-LoopState supervise(app::RuntimeSession& session, double duration_s, TelemetrySample* last) {
+/// The experiment of --experiment, loaded and prepared for the run's controller and
+/// target; nullptr with *problem set when it cannot run here (a simulator-only step on a
+/// real crane is refused before anything moves).
+std::unique_ptr<ExperimentSequencer> loadExperimentFor(const RunOptions& o,
+                                                       const app::SessionConfig& config,
+                                                       std::string* problem) {
+  Experiment plan;
+  try {
+    plan = config::loadExperiment(o.experiment_path, config.params);
+  } catch (const config::ConfigError& e) {
+    *problem = e.message;
+    return nullptr;
+  }
+  if (const ExperimentStep* s = plan.firstSimulatorOnlyStep(); s && !o.backend.simulated()) {
+    *problem = o.experiment_path + ": step " + std::to_string(s->file_step) + " (" +
+               stepKindName(s->kind) + ") acts on the simulated crane only; it cannot run on " +
+               o.backend.text();
+    return nullptr;
+  }
+  const std::unique_ptr<PlantModel> nominal =
+      makePlantModel(config.loop.nominal_model, config.params);
+  if (std::string why = prepareExperiment(&plan, *nominal, o.params.controller, o.params.setpoint);
+      !why.empty()) {
+    *problem = o.experiment_path + ": " + why;
+    return nullptr;
+  }
+  return std::make_unique<ExperimentSequencer>(std::move(plan));
+}
+
+/// "experiment: step 3 move (pass 2) started at t 1.234 s" for the operator.
+void printExperimentEvent(std::ostream& out, const ExperimentEvent& e) {
+  out << "experiment: " << app::experimentEventText(e) << "\n" << std::flush;
+}
+
+/// Drains telemetry until the duration has passed, the experiment ended, a fault latched,
+/// the recording failed or a signal came. Returns the last state seen.
+LoopState supervise(app::RuntimeSession& session, double duration_s,
+                    const ExperimentSequencer* experiment, std::ostream& out,
+                    TelemetrySample* last) {
   std::vector<TelemetrySample> batch;
   double t_start = -1;
   for (;;) {
     batch.clear();
     session.drainTelemetry(&batch);
+    for (const ExperimentEvent& e : session.takeExperimentEvents()) printExperimentEvent(out, e);
     if (!batch.empty()) {
       *last = batch.back();
       if (t_start < 0) t_start = batch.front().t_s;
     }
+    if (experiment != nullptr && experiment->finished()) return session.status().state;
     const LoopState state = session.status().state;
     if (state == LoopState::kFault || state == LoopState::kEstopped) return state;
     if (app::pendingStopSignal() != 0) return state;
@@ -135,11 +184,13 @@ LoopState supervise(app::RuntimeSession& session, double duration_s, TelemetrySa
 /// the stop ramp (the statistics).
 int report(const RunOptions& o, const app::RuntimeSession& session, LoopState end_state,
            const LoopStatus& at_end, const LoopStatus& status, const LinkCounters& counters,
-           const TelemetrySample& last, std::ostream& out, std::ostream& err) {
+           const TelemetrySample& last, const ExperimentSequencer* experiment, std::ostream& out,
+           std::ostream& err) {
   char pos[160];
+  // The target in command at the end (an experiment's last move, else --xd/--thetad).
+  const Vec2 target = last.t_s > 0 ? last.setpoint : o.params.setpoint;
   std::snprintf(pos, sizeof pos, "final: x %.4f m (target %.4f), theta %.3f deg (target %.3f)\n",
-                last.q[kX], o.params.setpoint[0], units::degrees(last.q[kTheta]),
-                units::degrees(o.params.setpoint[1]));
+                last.q[kX], target[0], units::degrees(last.q[kTheta]), units::degrees(target[1]));
   out << pos;
   printStatistics(out, status, counters);
   const std::string recording_failure = session.recordingFailure();
@@ -148,36 +199,46 @@ int report(const RunOptions& o, const app::RuntimeSession& session, LoopState en
         << " rows)\n";
   // A failed recording is said even when the run also faulted: both are lost data.
   if (!recording_failure.empty())
-    err << "cranelab run: recording failed: " << recording_failure << "\n";
+    err << o.command << ": recording failed: " << recording_failure << "\n";
   if (end_state == LoopState::kFault || end_state == LoopState::kEstopped) {
-    err << "cranelab run: fault: " << faultMessage(at_end.fault)
+    err << o.command << ": fault: " << faultMessage(at_end.fault)
         << (at_end.fault_detail[0] ? std::string(": ") + at_end.fault_detail : std::string())
         << "\n";
     return kExitFault;
   }
   if (!recording_failure.empty()) return kExitRecordingFailed;
+  if (experiment != nullptr && !experiment->succeeded() && app::pendingStopSignal() == 0) {
+    err << o.command
+        << ": the experiment did not complete (a settle step timed out, or the "
+           "run stopped before its end)\n";
+    return kExitExperimentAborted;
+  }
   if (const int signal = app::pendingStopSignal(); signal != 0) {
-    err << "cranelab run: interrupted by " << app::stopSignalName(signal)
+    err << o.command << ": interrupted by " << app::stopSignalName(signal)
         << ": drives ramped to zero" << (o.record_path.empty() ? "" : ", recording completed")
         << "\n";
     return kExitInterrupted;
   }
   return 0;
 }
-}  // namespace
-
-int runRealTime(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  RunOptions o;
+/// Parses run's options into *o; an exit status when that ended the command (help, error).
+std::optional<int> parseOrExit(const std::vector<std::string>& args, const std::string& command,
+                               RunOptions* o, std::ostream& out, std::ostream& err) {
   try {
-    o = parseRunOptions(args);
+    *o = parseRunOptions(args);
   } catch (const UsageError& e) {
     const bool help = e.message.rfind("usage:", 0) == 0;
-    (help ? out : err) << (help ? "" : "cranelab run: ") << e.message << (help ? "" : "\n");
+    (help ? out : err) << (help ? "" : command + ": ") << e.message << (help ? "" : "\n");
     return help ? 0 : 2;
   } catch (const config::ConfigError& e) {
-    err << "cranelab run: --gains: " << e.message << "\n";
+    err << command << ": --gains: " << e.message << "\n";
     return 2;
   }
+  o->command = command;
+  return std::nullopt;
+}
+
+int runLoop(const RunOptions& o, std::ostream& out, std::ostream& err) {
   // From here on a stop signal never kills the program outright: before the drives are on it
   // ends the run at the next check, after that with the stop ramp.
   app::catchStopSignals();
@@ -194,23 +255,42 @@ int runRealTime(const std::vector<std::string>& args, std::ostream& out, std::os
   // A free-running FIFO thread would starve the machine: normal scheduling there.
   config.loop.realtime_priority = o.free_run ? 0 : o.priority;
   config.loop.free_run_waits_for_telemetry = o.free_run;  // the recording keeps every step
+  // Free-running, the loop would run idle steps as fast as it can until start() below:
+  // the drives start at its first step instead (so do an experiment's events, at t = 0).
+  config.loop.start_at_launch = o.free_run;
+  // ... and ends at the duration's last step by itself: the ring of telemetry lets it run
+  // thousands of steps ahead of the thread that watches the clock.
+  if (o.free_run && o.duration_s > 0)
+    config.loop.max_steps =
+        static_cast<std::uint64_t>(std::llround(o.duration_s / config.loop.period_s)) + 1;
   if (!o.record_path.empty()) {
     // Before anything moves: a recording that cannot be written refuses the run.
     for (const std::string& p : {o.record_path, recording::RunRecorder::sidePath(o.record_path)}) {
       if (const std::string problem = output::RowFile::probe(p); !problem.empty()) {
         app::releaseStopSignals();
-        err << "cranelab run: --record: " << problem << "\n";
+        err << o.command << ": --record: " << problem << "\n";
         return 2;
       }
     }
   }
+  std::unique_ptr<ExperimentSequencer> experiment;
+  if (!o.experiment_path.empty()) {
+    std::string problem;
+    experiment = loadExperimentFor(o, config, &problem);
+    if (!experiment) {
+      app::releaseStopSignals();
+      err << o.command << ": --experiment: " << problem << "\n";
+      return 2;
+    }
+  }
   app::RuntimeSession session(config);
+  session.setExperiment(experiment.get());
   if (!o.record_path.empty()) session.recordNextRunTo(o.record_path);
   session.setParameters(o.params);
   std::string error;
   if (!session.connect(o.backend.text(), &error)) {
     app::releaseStopSignals();
-    err << "cranelab run: cannot connect to " << o.backend.text() << ": " << error << "\n";
+    err << o.command << ": cannot connect to " << o.backend.text() << ": " << error << "\n";
     return kExitFault;
   }
   if (const std::string link = session.linkText(); !link.empty())
@@ -227,7 +307,7 @@ int runRealTime(const std::vector<std::string>& args, std::ostream& out, std::os
   }
   if (const int signal = app::pendingStopSignal(); signal != 0) {
     session.disconnect();
-    err << "cranelab run: interrupted by " << app::stopSignalName(signal)
+    err << o.command << ": interrupted by " << app::stopSignalName(signal)
         << " before the start: the drives were never on\n";
     return kExitInterrupted;
   }
@@ -235,18 +315,37 @@ int runRealTime(const std::vector<std::string>& args, std::ostream& out, std::os
   if (!session.start(&why_not)) {
     session.disconnect();
     app::releaseStopSignals();
-    err << "cranelab run: " << (o.record_path.empty() ? "" : "--record: ") << why_not << "\n";
+    err << o.command << ": " << (o.record_path.empty() ? "" : "--record: ") << why_not << "\n";
     return 2;
   }
   TelemetrySample last;
-  const LoopState end_state = supervise(session, o.duration_s, &last);
+  const LoopState end_state = supervise(session, o.duration_s, experiment.get(), out, &last);
   const LoopStatus at_end = session.status();
   session.disconnect();  // ramp to zero, drives off, recording closed
+  for (const ExperimentEvent& e : session.takeExperimentEvents()) printExperimentEvent(out, e);
   app::releaseStopSignals();
   // Taken after the stop ramp: the totals include it.
   const LoopStatus status = session.status();
   const LinkCounters counters = session.counters();
-  return report(o, session, end_state, at_end, status, counters, last, out, err);
+  return report(o, session, end_state, at_end, status, counters, last, experiment.get(), out, err);
+}
+
+}  // namespace
+
+int runRealTime(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  RunOptions o;
+  if (const std::optional<int> status = parseOrExit(args, "cranelab run", &o, out, err))
+    return *status;
+  return runLoop(o, out, err);
+}
+
+int runOfflineExperiment(const std::vector<std::string>& run_args, std::ostream& out,
+                         std::ostream& err) {
+  RunOptions o;
+  if (const std::optional<int> status = parseOrExit(run_args, "cranelab simulate", &o, out, err))
+    return *status;
+  o.free_run = true;  // on the simulator, as fast as it computes
+  return runLoop(o, out, err);
 }
 
 }  // namespace cranelab::cli

@@ -9,5 +9,10 @@
 namespace cranelab::cli {
 
 int runRealTime(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+/// `cranelab simulate --experiment`: the same loop and simulated crane as `run --backend
+/// sim`, free-running (every step recorded); `run_args` are run's options (the caller maps
+/// simulate's), messages say "cranelab simulate". The same exit statuses as run.
+int runOfflineExperiment(const std::vector<std::string>& run_args, std::ostream& out,
+                         std::ostream& err);
 
 }  // namespace cranelab::cli

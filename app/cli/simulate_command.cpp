@@ -9,6 +9,7 @@
 #include "analysis/move_metrics_accumulator.h"
 #include "cli/argument_parser.h"
 #include "cli/controller_options.h"
+#include "cli/run_command.h"
 #include "cli/simulation_summary.h"
 #include "config/json_file.h"
 #include "config/parameters_json.h"
@@ -76,6 +77,10 @@ ArgumentParser makeParser(SimulateOptions& o, Pending& p) {
             number(1e-9, 3600, "seconds in (0, 3600]", 1.0, &c.duration_s));
   ap.option("--dt", "S", "integration step in s, (0, 0.01] (default 0.001)",
             number(1e-9, 0.01, "seconds in (0, 0.01]", 1.0, &c.dt_s));
+  ap.option("--experiment", "FILE.json",
+            "run an experiment file instead (docs/experiments.md): the loop on the simulator, "
+            "free-running; --out then writes a recording (CSV + .json side file)",
+            [](const std::string&, const std::string&) {});
   ap.option("--out", "FILE.csv", "write the trajectory CSV",
             [&](const std::string& f, const std::string& v) { o.out_csv = parsePath(f, v); });
   ap.option("--metrics", "FILE.json", "write metrics and the stability verdict as JSON",
@@ -121,7 +126,8 @@ std::string simulateUsage() {
 namespace {
 /// The controller's signals, and the reference when it moves (not a plain set-point step).
 output::SimulationColumns simulationColumns(const SimulationConfig& c) {
-  const bool moving = c.trajectory.kind != TrajectoryKind::kStep || c.trajectory.shaper != ShaperKind::kNone;
+  const bool moving =
+      c.trajectory.kind != TrajectoryKind::kStep || c.trajectory.shaper != ShaperKind::kNone;
   return {controllerInfo(c.controller.controller).diagnostics, moving};
 }
 
@@ -141,7 +147,45 @@ std::string writeMetrics(const SimulateOptions& opt, const SimulationOutcome& ou
 }
 }  // namespace
 
+namespace {
+/// simulate's options that have no meaning for an experiment, which runs the loop on the
+/// built-in simulator (the crane, its friction and drives are the simulator's).
+const char* const kNotWithExperiment[] = {"--params",   "--plant",    "--model",
+                                          "--friction", "--actuator", "--x0",
+                                          "--theta0",   "--dt",       "--metrics"};
+
+/// `simulate --experiment ...` as run's options: --out is run's --record.
+std::vector<std::string> experimentRunArgs(const std::vector<std::string>& args) {
+  std::vector<std::string> run_args;
+  for (const std::string& a : args) {
+    const std::string flag = a.substr(0, a.find('='));
+    for (const char* refused : kNotWithExperiment)
+      if (flag == refused)
+        throw UsageError{flag +
+                         " cannot be used with --experiment: an experiment runs the loop "
+                         "on the built-in simulator, as `cranelab run --backend sim` does "
+                         "(docs/experiments.md)"};
+    run_args.push_back(flag == "--out" ? "--record" + a.substr(flag.size()) : a);
+  }
+  return run_args;
+}
+
+bool namesExperiment(const std::vector<std::string>& args) {
+  for (const std::string& a : args)
+    if (a == "--experiment" || a.rfind("--experiment=", 0) == 0) return true;
+  return false;
+}
+}  // namespace
+
 int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  if (namesExperiment(args)) {
+    try {
+      return runOfflineExperiment(experimentRunArgs(args), out, err);
+    } catch (const UsageError& e) {
+      err << "cranelab simulate: " << e.message << "\n";
+      return 2;
+    }
+  }
   SimulateOptions opt;
   try {
     opt = parseSimulateOptions(args);
@@ -164,8 +208,8 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
     // Written as FILE.csv.partial and renamed at the end: nothing half-written is ever
     // found under the final name.
     if (!opt.out_csv.empty())
-      csv = std::make_unique<output::TrajectoryCsv>(
-          opt.out_csv, simulationColumns(opt.sim), output::RowFile::Mode::kViaTemporary);
+      csv = std::make_unique<output::TrajectoryCsv>(opt.out_csv, simulationColumns(opt.sim),
+                                                    output::RowFile::Mode::kViaTemporary);
   } catch (const output::WriteError& e) {
     err << "cranelab simulate: --out: " << e.message << "\n";
     return 2;
@@ -199,8 +243,8 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
     write_failed = true;
   }
   const MoveMetrics metrics = metrics_so_far.result();
-  const StabilityReport stability = analyseControllerStability(
-      sim.nominalModel(), opt.sim.controller, opt.sim.setpoint);
+  const StabilityReport stability =
+      analyseControllerStability(sim.nominalModel(), opt.sim.controller, opt.sim.setpoint);
   printSummary(out, opt.sim, outcome, metrics, stability);
   if (!opt.metrics_json.empty())
     if (const std::string problem = writeMetrics(opt, outcome, metrics, stability);

@@ -12,6 +12,7 @@
 #include <QTimer>
 
 #include "cli/argument_parser.h"
+#include "config/experiment_json.h"
 #include "config/gains_json.h"
 #include "config/json_file.h"
 #include "config/parameters_json.h"
@@ -40,10 +41,12 @@ struct GuiOptions {
   bool no_3d = false;
   int loop_priority = 50;
   int frame_ms = 24;
-  double ab_blocks_s = 0;   ///< from --stats-after on, alternate drawing / not (benchmark)
-  std::string backend_uri;  ///< empty: as last time
-  std::string params_path;  ///< --params; empty: the built-in parameter set
-  CraneParameters params;   ///< loaded from params_path
+  double ab_blocks_s = 0;       ///< from --stats-after on, alternate drawing / not (benchmark)
+  std::string backend_uri;      ///< empty: as last time
+  std::string params_path;      ///< --params; empty: the built-in parameter set
+  CraneParameters params;       ///< loaded from params_path
+  std::string experiment_path;  ///< --experiment: loaded into the Experiment panel
+  double run_experiment_after_s = -1;  ///< press the panel's Run after this long
 };
 
 /// Saves the screenshot; false, with a message naming the file, if it cannot be written.
@@ -110,6 +113,15 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
       "crane parameter set of the simulator, the controller's model and the 3D view "
       "(default: built-in Table 1/2 values)",
       [&](const std::string& f, const std::string& v) { o.params_path = cli::parsePath(f, v); });
+  ap.option("--experiment", "FILE.json",
+            "load an experiment file (or a shipped one by name) into the Experiment panel",
+            [&](const std::string& f, const std::string& v) {
+              o.experiment_path = config::resolveExperimentPath(cli::parsePath(f, v));
+            });
+  ap.option("--run-experiment-after", "S", "press the Experiment panel's Run after S seconds",
+            [&](const std::string& f, const std::string& v) {
+              o.run_experiment_after_s = cli::parseNumber(f, v, 0, 86400, "seconds in [0, 86400]");
+            });
   ap.flag("--no-3d", "no 3D view (remote desktops without OpenGL; benchmarks)",
           [&] { o.no_3d = true; });
   ap.flag("--help", "show this help", [&] { throw cli::UsageError{ap.usage()}; });
@@ -125,6 +137,13 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   } catch (const config::ConfigError& e) {
     throw cli::UsageError{"--params: " + e.message};
   }
+  try {
+    if (!o.experiment_path.empty()) config::loadExperiment(o.experiment_path, o.params);
+  } catch (const config::ConfigError& e) {
+    throw cli::UsageError{"--experiment: " + e.message};
+  }
+  if (o.run_experiment_after_s >= 0 && o.experiment_path.empty())
+    throw cli::UsageError{"--run-experiment-after needs --experiment FILE"};
   return o;
 }
 }  // namespace
@@ -163,7 +182,9 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
   options.crane = config.params;
   options.nominal_model = config.loop.nominal_model;
   options.crane_source = QString::fromStdString(o.params_path);
+  options.experiments_folder = QString::fromStdString(config::shippedFile("experiments"));
   ui::MainWindow window(session, filePresetIo(), options);
+  if (!o.experiment_path.empty()) window.loadExperiment(QString::fromStdString(o.experiment_path));
   // Load…/Save… of presets open in the shipped gain sets (build tree or /usr/share/cranelab).
   if (const std::string gains = config::shippedFile("gains"); !gains.empty())
     window.tuningPanel()->setPresetFolder(QString::fromStdString(gains));
@@ -172,6 +193,9 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
   if (o.move_after_s >= 0)
     QTimer::singleShot(static_cast<int>(o.move_after_s * 1000), &window,
                        [&] { window.tuningPanel()->requestMove(); });
+  if (o.run_experiment_after_s >= 0)
+    QTimer::singleShot(static_cast<int>(o.run_experiment_after_s * 1000), &window,
+                       [&] { window.runExperiment(); });
   DrawingAbBenchmark ab(window, session, o.ab_blocks_s > 0 ? o.ab_blocks_s : 1.0);
   if (o.stats_after_s > 0)
     QTimer::singleShot(static_cast<int>(o.stats_after_s * 1000), &window, [&] {

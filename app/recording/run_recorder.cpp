@@ -129,6 +129,12 @@ void RunRecorder::note(double t_s, const QString& what, const QJsonValue& detail
   event_list_.push_back(e);
 }
 
+void RunRecorder::noteEvent(const QJsonObject& event) {
+  if (!active()) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  event_list_.push_back(event);
+}
+
 bool RunRecorder::finish(const QJsonObject& summary) {
   if (!active()) return failure().empty();
   {

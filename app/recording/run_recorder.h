@@ -42,6 +42,8 @@ class RunRecorder {
   void append(const TelemetrySample& sample);
   /// Adds an entry to the side file's "events" (e.g. a parameter change), with loop time.
   void note(double t_s, const QString& what, const QJsonValue& detail = {});
+  /// Adds an entry to "events" as it is (an experiment's step events).
+  void noteEvent(const QJsonObject& event);
   /// Writes what is queued, closes, completes the side file. Idempotent. False if the
   /// recording failed at any point (failure() says why).
   bool finish(const QJsonObject& summary = {});

@@ -6,6 +6,7 @@
 #include <QJsonArray>
 
 #include "config/parameters_json.h"
+#include "output/experiment_events_json.h"
 #include "output/report_json.h"
 #include "output/row_file.h"
 #include "session/session_simulator_controls.h"
@@ -38,7 +39,9 @@ RuntimeSession::RuntimeSession(SessionConfig config)
     : config_(std::move(config)),
       folder_(config_.recording_folder.empty() ? recording::defaultRecordingFolder()
                                                : config_.recording_folder),
-      simulator_controls_(std::make_unique<SessionSimulatorControls>(*this)) {}
+      simulator_controls_(std::make_unique<SessionSimulatorControls>(*this)),
+      experiment_controls_(std::make_unique<SessionExperimentControls>(*this)),
+      experiment_(config_.loop.experiment) {}
 
 RuntimeSession::~RuntimeSession() {
   disconnect();
@@ -53,6 +56,7 @@ bool RuntimeSession::launch(std::unique_ptr<HardwareInterface> backend, std::str
   last_counters_ = {};
   LoopConfig loop_config = config_.loop;
   loop_config.nominal_params = config_.params;
+  experiment_ = config_.loop.experiment;  // the GUI's runs pick theirs at their start
   loop_ = std::make_unique<ControlLoop>(*backend_, loop_config, parameters_);
   const HwResult r = loop_->launch();
   if (r.ok()) return true;
@@ -84,6 +88,15 @@ bool RuntimeSession::connect(const std::string& backend_uri, std::string* error)
 
 bool RuntimeSession::reconnect(std::string* error) {
   return connect(std::string(backend_uri_), error);
+}
+
+ui::ExperimentControls* RuntimeSession::experimentControls() {
+  return experiment_controls_.get();
+}
+
+void RuntimeSession::useExperiment(ExperimentSequencer* experiment) {
+  experiment_ = experiment;
+  if (loop_) loop_->setExperiment(experiment);
 }
 
 ui::SimulatorControls* RuntimeSession::simulatorControls() {
@@ -154,6 +167,9 @@ void RuntimeSession::emergencyStop() {
 void RuntimeSession::setParameters(const RuntimeParameters& p) {
   parameters_ = p;
   if (!loop_) return;
+  // An experiment in command: the set waits (the GUI's Experiment panel sends it at the end),
+  // so that a knob cannot plan a move to another target in the middle of a protocol.
+  if (experiment_ != nullptr && experiment_->started() && !experiment_->finished()) return;
   if (loop_->setParameters(p) == 0) return;  // refused by the loop: nothing changed
   recorder_.note(loop_->status().t_s, "parameters", output::runtimeParametersToJson(p));
 }
@@ -175,12 +191,28 @@ std::size_t RuntimeSession::drainTelemetry(std::vector<TelemetrySample>* out) {
   const std::size_t first = out->size();
   TelemetrySample s;
   while (loop_->telemetry().pop(&s)) out->push_back(s);
-  const std::vector<TelemetrySample> fresh(out->begin() + static_cast<std::ptrdiff_t>(first),
-                                           out->end());
-  recorder_.append(fresh);
+  const auto fresh = std::span<const TelemetrySample>(*out).subspan(first);
+  // Up to the run's recorded tail: a free-running loop hands over thousands of steps at once.
+  const std::vector<TelemetrySample> recorded(fresh.begin(),
+                                              fresh.begin() + recordedUntilRunEnd(fresh));
+  recorder_.append(recorded);
+  drainExperimentEvents();
   watchRecorder();
-  trackRunEnd(fresh);
+  if (idle_samples_since_run_ >= kRecordingTailSamples) finishRecording("run ended");
   return fresh.size();
+}
+
+void RuntimeSession::drainExperimentEvents() {
+  std::vector<ExperimentEvent> fresh;
+  ExperimentEvent e;
+  while (experiment_ != nullptr && experiment_->popEvent(&e)) {
+    recorder_.noteEvent(output::experimentEventToJson(e));
+    fresh.push_back(e);
+  }
+  experiment_controls_->poll(fresh);
+  // takeExperimentEvents() is the command line's: only its experiment's events are kept.
+  if (config_.loop.experiment != nullptr)
+    experiment_events_.insert(experiment_events_.end(), fresh.begin(), fresh.end());
 }
 
 void RuntimeSession::watchRecorder() {
@@ -192,16 +224,19 @@ void RuntimeSession::watchRecorder() {
   recording_failure_ = recorder_.failure();
 }
 
-void RuntimeSession::trackRunEnd(const std::vector<TelemetrySample>& fresh) {
-  if (!recorder_.active()) return;
+std::ptrdiff_t RuntimeSession::recordedUntilRunEnd(std::span<const TelemetrySample> fresh) {
+  if (!recorder_.active()) return 0;
+  std::ptrdiff_t n = 0;
   for (const TelemetrySample& s : fresh) {
+    if (idle_samples_since_run_ >= kRecordingTailSamples) break;
+    ++n;
     const bool driving = s.state == LoopState::kRunning || s.state == LoopState::kStopping;
     if (driving)
       idle_samples_since_run_ = 0;
     else if (idle_samples_since_run_ >= 0)
       ++idle_samples_since_run_;
   }
-  if (idle_samples_since_run_ >= kRecordingTailSamples) finishRecording("run ended");
+  return n;
 }
 
 bool RuntimeSession::beginRecording(std::string* error) {
@@ -223,6 +258,7 @@ bool RuntimeSession::beginRecording(std::string* error) {
       {"loop_period_s", config_.loop.period_s},
       {"nominal_model", QString::fromUtf8(modelKindName(config_.loop.nominal_model).data())}};
   if (simulated_) meta["simulator"] = simulatorOptionsJson(simulator_options_);
+  if (experiment_ != nullptr) meta["experiment"] = output::experimentToJson(experiment_->plan());
   try {
     recorder_.begin(path, meta);
   } catch (const std::exception& e) {
@@ -231,7 +267,9 @@ bool RuntimeSession::beginRecording(std::string* error) {
   }
   next_recording_.clear();
   last_recording_ = path;
-  idle_samples_since_run_ = 0;
+  // Counted from the first driving sample: the idle steps before the drives come on (many
+  // in a free-running loop) do not end the recording before its run.
+  idle_samples_since_run_ = -1;
   failure_reported_ = false;
   return true;  // an earlier failure stays until the operator acknowledges it
 }

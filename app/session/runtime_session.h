@@ -6,6 +6,7 @@
 // starts with start() and ends one second after the loop left running/stopping (or at
 // disconnect), so the stop ramp and any fault are in the file.
 #include <memory>
+#include <span>
 #include <string>
 
 #include "factory/backend_factory.h"
@@ -13,6 +14,7 @@
 #include "runtime/control_loop.h"
 #include "runtime/simulated_hardware.h"
 #include "session/runtime_link.h"
+#include "session/session_experiment_controls.h"
 #include "sim/simulated_crane_defaults.h"
 
 namespace cranelab::app {
@@ -58,12 +60,14 @@ class RuntimeSession final : public ui::RuntimeLink {
   bool connected() const override { return loop_ != nullptr; }
   std::string backendName() const override;
   ui::SimulatorControls* simulatorControls() override;
+  ui::ExperimentControls* experimentControls() override;
 
   bool start(std::string* why_not) override;
   void stop() override;
   void reset() override;
   void emergencyStop() override;
 
+  /// Held (kept, not sent) while an experiment is in command.
   void setParameters(const RuntimeParameters& p) override;
   RuntimeParameters parameters() const override;
   LoopStatus status() const override;
@@ -88,12 +92,22 @@ class RuntimeSession final : public ui::RuntimeLink {
   void clearLoopStatistics() {
     if (loop_) loop_->clearStatistics();
   }
+  /// Before connect(): the loop runs this experiment while its drives are on (not owned;
+  /// it must outlive the connection). Its events go to the recording's side file and to
+  /// takeExperimentEvents(); nullptr: none.
+  void setExperiment(ExperimentSequencer* experiment) {
+    config_.loop.experiment = experiment;
+    experiment_ = experiment;
+  }
+  /// The experiment's events drained by drainTelemetry() since the last call.
+  std::vector<ExperimentEvent> takeExperimentEvents() { return std::move(experiment_events_); }
   /// The next recording goes to this file instead of a fresh name in the folder.
   void recordNextRunTo(const std::string& csv_path) { next_recording_ = csv_path; }
   const recording::RunRecorder& recorder() const { return recorder_; }
 
  private:
-  friend class SessionSimulatorControls;  ///< the simulator capability (its own file)
+  friend class SessionSimulatorControls;   ///< the simulator capability (its own file)
+  friend class SessionExperimentControls;  ///< the experiment capability (its own file)
 
   bool launch(std::unique_ptr<HardwareInterface> backend, std::string* error);
   /// What the factory needs besides the URI: the simulated crane as the switches say.
@@ -105,7 +119,12 @@ class RuntimeSession final : public ui::RuntimeLink {
   bool simulatorMayRestart(std::string* error) const;
   /// Connects again to the current backend URI (the simulator continues from its state).
   bool reconnect(std::string* error);
-  void trackRunEnd(const std::vector<TelemetrySample>& fresh);
+  /// How many of `fresh` the recording takes: up to kRecordingTailSamples idle samples after
+  /// the run (counting them), all of them while it goes on.
+  std::ptrdiff_t recordedUntilRunEnd(std::span<const TelemetrySample> fresh);
+  void drainExperimentEvents();
+  /// The experiment the loop runs from its next start (the GUI's Experiment panel).
+  void useExperiment(ExperimentSequencer* experiment);
 
   SessionConfig config_;
   std::string folder_;
@@ -115,16 +134,20 @@ class RuntimeSession final : public ui::RuntimeLink {
   std::string backend_uri_;                 ///< what backend_ was made from
   SimulatedHardware* simulated_ = nullptr;  ///< backend_'s simulation, if it is one
   std::unique_ptr<SessionSimulatorControls> simulator_controls_;
+  /// Before loop_: its sequencers outlive the loop that may hold one.
+  std::unique_ptr<SessionExperimentControls> experiment_controls_;
+  ExperimentSequencer* experiment_ = nullptr;  ///< whose events are drained, or none
   std::unique_ptr<ControlLoop> loop_;
   recording::RunRecorder recorder_;
   std::string next_recording_;
   std::string last_recording_;
-  long idle_samples_since_run_ = -1;  ///< -1: no run being recorded
+  long idle_samples_since_run_ = -1;  ///< -1: no run recorded, or its drives not yet on
   LinkCounters last_counters_;        ///< of the last backend, after disconnect()
   LoopStatus last_status_;            ///< of the last loop, after disconnect() (after the ramp)
   bool recording_enabled_ = true;
   std::string recording_failure_;  ///< sticky until acknowledged
   bool failure_reported_ = false;  ///< the current recording's failure was said
+  std::vector<ExperimentEvent> experiment_events_;
 };
 
 }  // namespace cranelab::app

@@ -65,6 +65,10 @@ class ControlLoop {
   /// Ignored while running or stopping.
   void reset() { post(kCommandReset); }
   void emergencyStop() { post(kCommandEmergencyStop); }  ///< zero duty this step, latched
+  /// Any thread, while the drives are off: the experiment the next run executes (nullptr:
+  /// none). The loop may still hold the previous one for a step: the caller keeps both
+  /// alive until the loop is gone (LoopConfig::experiment says how the loop runs it).
+  void setExperiment(ExperimentSequencer* experiment) { core_.setExperiment(experiment); }
   void clearStatistics() { post(kCommandClearStatistics); }
 
   /// Any thread: a new parameter set, applied whole at the start of a coming step.

@@ -13,6 +13,10 @@
 #include "runtime/velocity_source.h"
 
 namespace cranelab {
+class ExperimentSequencer;
+}
+
+namespace cranelab {
 
 enum class LoopTiming {
   kRealTime,  ///< one step per period on an absolute monotonic schedule
@@ -52,6 +56,15 @@ struct LoopConfig {
   /// SCHED_FIFO priority for the loop thread (1..99); 0 keeps the default scheduler.
   int realtime_priority = 0;
   LoopObserver* observer = nullptr;  ///< not owned; called every step
+  /// An experiment the loop runs while its drives are on (not owned; outlives the loop).
+  /// It starts at the first controlling step, acts through the loop (controller, moves,
+  /// and on a simulated backend pushes and payload/friction changes) and is aborted when
+  /// the drives stop before its end (stop, fault, emergency stop). At its end the loop
+  /// stops as on stop(): the duty ramps to zero, then the drives go off.
+  ExperimentSequencer* experiment = nullptr;
+  /// The drives start at the first position, as if start() had been posted before launch
+  /// (batch runs on the simulator: no idle steps before the run).
+  bool start_at_launch = false;
 };
 
 }  // namespace cranelab

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "control/controller_registry.h"
+#include "runtime/simulated_hardware.h"
 
 namespace cranelab {
 namespace {
@@ -39,13 +40,16 @@ LoopCore::LoopCore(HardwareInterface& hw, const LoopConfig& config,
       stop_ramp_s_(config.stop_ramp_s),
       velocity_source_(config.velocity_source),
       switch_transfer_s_(config.switch_transfer_s),
+      experiment_(config.experiment),
+      simulated_(simulatedHardware(&hw)),
       nominal_(makePlantModel(config.nominal_model, config.nominal_params)),
       actuators_(config.nominal_params),
       settings_(initial.controller),
       reference_(initial.trajectory),
       setpoint_(initial.setpoint),
       estimator_(withBackendCounts(config.estimator, hw)),
-      supervisor_(initial.limits, config.period_s) {
+      supervisor_(initial.limits, config.period_s),
+      start_pending_(config.start_at_launch) {
   for (std::size_t i = 0; i < controllerRegistry().size(); ++i)
     controllers_.push_back(makeController(static_cast<ControllerId>(i), *nominal_));
   // Off the loop: the initial set may come unprepared (e.g. straight from defaults).
@@ -69,6 +73,7 @@ std::uint32_t LoopCore::step(double t_s, double dt_s, ParameterExchange& paramet
   parameter_version_ = parameters.currentVersion();
   const std::uint32_t bits = commands.exchange(0, std::memory_order_acq_rel);
   handleCommands(bits, t_s);
+  if (ExperimentSequencer* e = experiment_.load(std::memory_order_acquire)) runExperiment(*e, t_s);
   const Vec2 demand = controlling() ? controlDemand(t_s) : Vec2::Zero();
   // A second, late look for an emergency stop only (other commands wait for the next step).
   const std::uint32_t late =
@@ -82,6 +87,8 @@ std::uint32_t LoopCore::step(double t_s, double dt_s, ParameterExchange& paramet
 }
 
 void LoopCore::end(double t_s, double dt_s) {
+  // The loop ended before the experiment.
+  if (ExperimentSequencer* e = experiment_.load(std::memory_order_acquire)) e->abort(t_s);
   if (!drives_active_) return;
   hw_.write(t_s, dt_s, ActuatorCommand{});
   deactivateDrives();
@@ -289,6 +296,42 @@ void LoopCore::raise(FaultCode code, const char* detail) {
   supervisor_.latch(code);
   std::strncpy(fault_detail_, detail, sizeof fault_detail_ - 1);
   fault_detail_[sizeof fault_detail_ - 1] = '\0';
+}
+
+void LoopCore::runExperiment(ExperimentSequencer& experiment, double t_s) {
+  if (mode_ != Mode::kRunning || !drives_active_) {
+    experiment.abort(t_s);  // nothing once finished or before it started
+    return;
+  }
+  const bool was_finished = experiment.finished();
+  experiment.step(t_s, estimate_, *this);
+  if (was_finished || !experiment.finished()) return;
+  // The run ends with its experiment, as a stop would end it: the duty ramps to zero.
+  mode_ = Mode::kStopping;
+  stop_started_t_s_ = t_s;
+}
+
+void LoopCore::selectController(const ControllerSettings& settings, double t_s) {
+  if (!(settings == settings_)) switchController(settings, t_s);
+}
+
+double LoopCore::planMove(const Vec2& target, const TrajectoryConfig& trajectory, double t_s) {
+  setpoint_ = target;
+  reference_ = ReferenceGenerator(trajectory);
+  reference_.plan(t_s, actuated(estimate_.q), setpoint_);
+  return reference_.endTime();
+}
+
+void LoopCore::pushPayload(Coord axis, double rate_rad_s) {
+  if (simulated_ != nullptr) simulated_->requestSwingImpulse(axis, rate_rad_s);
+}
+
+void LoopCore::setPayloadMassScale(double scale) {
+  if (simulated_ != nullptr) simulated_->setPayloadMassScale(scale);
+}
+
+void LoopCore::setFriction(bool on) {
+  if (simulated_ != nullptr) simulated_->setFriction(on);
 }
 
 LoopState LoopCore::state() const {

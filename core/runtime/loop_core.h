@@ -37,6 +37,7 @@
 #include <vector>
 
 #include "dynamics/actuator.h"
+#include "experiment/experiment_sequencer.h"
 #include "runtime/controller_state_integration.h"
 #include "runtime/hardware_interface.h"
 #include "runtime/loop_config.h"
@@ -55,12 +56,18 @@ enum LoopCommand : std::uint32_t {
   kCommandClearStatistics = 1u << 4,  ///< handled by ControlLoop
 };
 
-class LoopCore {
+class SimulatedHardware;
+
+class LoopCore final : private ExperimentTarget {
  public:
   LoopCore(HardwareInterface& hw, const LoopConfig& config, const RuntimeParameters& initial);
   LoopCore(const LoopCore&) = delete;
   LoopCore& operator=(const LoopCore&) = delete;
 
+  /// Any thread (an atomic): the experiment from the next step on.
+  void setExperiment(ExperimentSequencer* experiment) {
+    experiment_.store(experiment, std::memory_order_release);
+  }
   /// Before the first step: the sensor watchdog starts at loop time t_s.
   void begin(double t_s);
   /// One step at loop time t_s, dt_s after the previous one. Returns the command bits taken.
@@ -98,6 +105,15 @@ class LoopCore {
   /// A fresh frame arrived within the sensor timeout (telemetry's `fresh`).
   bool measured() const;
   void raise(FaultCode code, const char* detail = "");
+  /// The experiment's turn in a step: after the commands, before the control law.
+  void runExperiment(ExperimentSequencer& experiment, double t_s);
+  // ExperimentTarget: what an experiment's steps do to this loop.
+  void selectController(const ControllerSettings& settings, double t_s) override;
+  double planMove(const Vec2& target, const TrajectoryConfig& trajectory, double t_s) override;
+  Vec2 moveTarget() const override { return setpoint_; }
+  void pushPayload(Coord axis, double rate_rad_s) override;
+  void setPayloadMassScale(double scale) override;
+  void setFriction(bool on) override;
 
   HardwareInterface& hw_;
   /// The backend integrates z with its plant (ideal-sensing simulator), or nullptr.
@@ -105,6 +121,8 @@ class LoopCore {
   const double stop_ramp_s_;
   const VelocitySource* const velocity_source_;
   const double switch_transfer_s_;
+  std::atomic<ExperimentSequencer*> experiment_;
+  SimulatedHardware* const simulated_;  ///< the backend's simulation, or nullptr
   std::unique_ptr<PlantModel> nominal_;
   Actuators actuators_;
   std::vector<std::unique_ptr<Controller>> controllers_;  ///< one per registry entry

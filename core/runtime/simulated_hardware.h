@@ -15,6 +15,12 @@ class SimulatedHardware {
   virtual void requestSwingImpulse(Coord axis, double delta_rad_per_s) = 0;
   /// The true simulated state; only while the loop is not running (or from its thread).
   virtual CraneState trueState() const = 0;
+  /// Loop thread (an experiment's payload and friction steps): the simulated plant from
+  /// the next step on, with the payload's mass and inertia `scale` x nominal, or with or
+  /// without friction; the state goes on as it is. Rebuilds the plant (allocates): a
+  /// simulation's liberty, never a real crane's.
+  virtual void setPayloadMassScale(double scale) = 0;
+  virtual void setFriction(bool on) = 0;
 };
 
 /// The simulation behind a backend, or nullptr if it drives real hardware.

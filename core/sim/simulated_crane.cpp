@@ -24,7 +24,7 @@ std::string SimulatedCrane::configProblem(const SimulatedCraneConfig& config) {
 SimulatedCrane::SimulatedCrane(const SimulatedCraneConfig& config)
     : config_(config),
       plant_(PlantConfig{config.model, config.friction, ActuatorMode::kPwm},
-             simulatedParameters(config)),
+             simulatedParameters(config)),  // as rebuildPlant()
       sensors_(config.sensors),
       state_(config.initial) {
   sensors_.reset(state_.q);
@@ -83,6 +83,22 @@ bool SimulatedCrane::integratedControllerState(ControllerStateVector* z) const {
 void SimulatedCrane::requestSwingImpulse(Coord axis, double delta_rad_per_s) {
   if (axis == kAlpha) pending_alpha_rate_.fetch_add(delta_rad_per_s, std::memory_order_relaxed);
   if (axis == kBeta) pending_beta_rate_.fetch_add(delta_rad_per_s, std::memory_order_relaxed);
+}
+
+void SimulatedCrane::setPayloadMassScale(double scale) {
+  if (!(scale > 0.0)) return;
+  config_.payload_mass_scale = scale;
+  rebuildPlant();
+}
+
+void SimulatedCrane::setFriction(bool on) {
+  config_.friction = on ? PlantConfig{}.friction : FrictionMode::kOff;
+  rebuildPlant();
+}
+
+void SimulatedCrane::rebuildPlant() {
+  plant_ = Plant(PlantConfig{config_.model, config_.friction, ActuatorMode::kPwm},
+                 simulatedParameters(config_));
 }
 
 void SimulatedCrane::applyPendingImpulses() {

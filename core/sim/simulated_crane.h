@@ -39,9 +39,9 @@
 
 #include "control/controller.h"
 #include "sim/plant.h"
-#include "trajectory/reference_generator.h"
 #include "sim/sensor_model.h"
 #include "sim/simulated_crane_defaults.h"
+#include "trajectory/reference_generator.h"
 
 namespace cranelab {
 
@@ -92,6 +92,10 @@ class SimulatedCrane {
   /// Any thread: adds delta (rad/s) to alpha' (axis kAlpha) or beta' (kBeta) at the next
   /// advance(), as if the payload were struck. Other axes are ignored.
   void requestSwingImpulse(Coord axis, double delta_rad_per_s);
+  /// The model mismatch from now on (payload scale > 0; friction on = PlantConfig's
+  /// default with its static hold, off = none), the state kept. Rebuilds the plant.
+  void setPayloadMassScale(double scale);
+  void setFriction(bool on);
 
   const CraneState& state() const { return state_; }
   /// Whether the simulated state is still finite (false: the simulation diverged).
@@ -108,6 +112,7 @@ class SimulatedCrane {
  private:
   static CraneParameters simulatedParameters(const SimulatedCraneConfig& config);
   void applyPendingImpulses();
+  void rebuildPlant();
 
   SimulatedCraneConfig config_;
   Plant plant_;  ///< PWM drives: force = a U - b q'

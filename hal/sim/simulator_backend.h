@@ -58,6 +58,8 @@ class SimulatorBackend final : public HardwareInterface,
   }
   /// The true simulated state (loop thread, or while the loop is not running).
   CraneState trueState() const override { return crane_.state(); }
+  void setPayloadMassScale(double scale) override { crane_.setPayloadMassScale(scale); }
+  void setFriction(bool on) override { crane_.setFriction(on); }
 
   /// ControllerStateIntegration, with ideal sensing only: z is integrated with the plant.
   bool integratesControllerState() const override { return config_.ideal_sensing; }

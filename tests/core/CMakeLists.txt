@@ -10,6 +10,7 @@ add_executable(core_tests
   move_metrics_accumulator_test.cpp
   reproduction_test.cpp
   trajectory_test.cpp
+  experiment_sequencer_test.cpp
 )
 target_link_libraries(core_tests PRIVATE cranelab_core GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)

@@ -10,6 +10,7 @@
 #include "runtime/loop_status.h"
 #include "runtime/parameter_exchange.h"
 #include "runtime/telemetry_ring.h"
+#include "session/experiment_controls.h"
 #include "session/simulator_controls.h"
 
 namespace cranelab::ui {
@@ -29,6 +30,8 @@ class RuntimeLink {
   /// The simulator's extras while connected to a simulated crane, else nullptr. Valid
   /// until the next connect() or disconnect().
   virtual SimulatorControls* simulatorControls() = 0;
+  /// Experiment files, when the link can run them (nullptr: not offered).
+  virtual ExperimentControls* experimentControls() { return nullptr; }
 
   /// Starts the run. Refused (false, with the reason) when its recording cannot begin
   /// (an unwritable folder, a full disk) and recording has not been switched off.
