@@ -48,10 +48,24 @@ TOL_THETA_DEG = 0.5
 HOST_SENSOR_TIMEOUT_MS = "250"
 
 
+RIG_RT_PRIORITY = 10    # QEMU and this script's relay: SCHED_RR, when allowed (root)
+HOST_RT_PRIORITY = "20"  # the host's loop and port thread (cranelab run --priority)
+
+
 def raise_priority():
     """QEMU's STM32 USART holds one received byte: every byte of the host's 15 per ms costs
-    QEMU's I/O thread a wake-up, about 50-70 us on this 2-core VM. Ahead of the other
-    processes (when allowed: root), it keeps up with the host under a build's load."""
+    QEMU's I/O thread a wake-up, about 50-70 us on this 2-core VM. The rig (QEMU, the relay)
+    runs real-time round-robin when allowed (root): a build beside the test (normal
+    priority) then cannot hold it back for the 50 ms that trip the firmware's watchdog,
+    which a nice level alone did not prevent (CI, 2026-12-16: a watchdog expiry mid-run
+    while a build ran). QEMU's guest sleeps between its ticks (WFI), so the rig does not
+    take a core for itself; the kernel's RT throttling keeps 5 % for the rest anyway.
+    Without the permission: nice -10, else nothing."""
+    try:
+        os.sched_setscheduler(0, os.SCHED_RR, os.sched_param(RIG_RT_PRIORITY))
+        return
+    except (OSError, AttributeError):
+        pass
     try:
         os.nice(-10)
     except OSError:
@@ -257,7 +271,8 @@ class Qemu:
 def host_args(cranelab, pty, duration, record):
     return [cranelab, "run", "--backend", "serial:" + pty, "--controller", "ismc", "--xd",
             str(TARGET_X_M), "--thetad", str(TARGET_THETA_DEG), "--duration", str(duration),
-            "--sensor-timeout-ms", HOST_SENSOR_TIMEOUT_MS, "--record", record]
+            "--sensor-timeout-ms", HOST_SENSOR_TIMEOUT_MS, "--record", record,
+            "--priority", HOST_RT_PRIORITY]
 
 
 def last_row(csv_path):
@@ -480,6 +495,7 @@ def max_motion(csv_path):
 
 
 def main():
+    raise_priority()  # the relay's threads, started later, inherit it
     p = argparse.ArgumentParser()
     p.add_argument("test", choices=["ismc", "watchdog", "reconnect"])
     p.add_argument("--qemu", required=True)
