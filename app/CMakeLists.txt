@@ -35,6 +35,7 @@ add_library(cranelab_cli STATIC
   output/row_file.cpp
   output/trajectory_csv.cpp
   recording/recording_file.cpp
+  recording/replay_loader.cpp
   recording/run_recorder.cpp
   session/runtime_session.cpp
   session/session_simulator_controls.cpp

@@ -79,7 +79,7 @@ function(cranelab_man_page target summary version)
   set(man_pages ${man_pages} ${page}.gz PARENT_SCOPE)
 endfunction()
 cranelab_man_page(cranelab "operator and lab program for a laboratory tower crane" ""
-                  gui simulate run params)
+                  gui simulate run params compare export)
 # cranelab-emulator has no --version.
 cranelab_man_page(cranelab-emulator "the crane's side of the CraneLab serial protocol on a pty"
                   ${PROJECT_VERSION})

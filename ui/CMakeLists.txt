@@ -22,6 +22,7 @@ add_library(cranelab_ui STATIC
   panels/run_controls.cpp
   panels/simulator_panel.cpp
   panels/experiment_panel.cpp
+  panels/replay_bar.cpp
   plots/history_decimator.cpp
   plots/history_level.cpp
   plots/line_pieces.cpp

@@ -8,10 +8,13 @@
 #include <QDesktopServices>
 #include <QDir>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFileDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QPainter>
 #include <QPushButton>
 #include <QScreen>
@@ -30,9 +33,11 @@
 #include "panels/experiment_panel.h"
 #include "panels/metrics_panel.h"
 #include "panels/recording_banner.h"
+#include "panels/replay_bar.h"
 #include "panels/run_controls.h"
 #include "panels/simulator_panel.h"
 #include "plots/live_plot_panel.h"
+#include "session/recording_source.h"
 #include "ui_settings.h"
 #include "view3d/crane_view_3d.h"
 
@@ -118,6 +123,12 @@ void MainWindow::buildCentre() {
   layout->addWidget(fault_banner_);
   recording_banner_ = new RecordingBanner;
   layout->addWidget(recording_banner_);
+  replay_bar_ = new ReplayBar;
+  replay_bar_->setObjectName("replayBar");
+  replay_bar_->setAutoFillBackground(true);
+  replay_bar_->setStyleSheet("#replayBar { background: #dce8f7; }");
+  replay_bar_->hide();
+  layout->addWidget(replay_bar_);
   auto* split = new QSplitter(Qt::Horizontal);
   split->setObjectName("centreSplitter");
   centre_split_ = split;
@@ -189,6 +200,9 @@ void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   plots_->addExportActions(file);  // PNG… (Ctrl+E, 1×–4×), SVG…, visible window as CSV…
   file->addAction(tr("Open experiment…"), this, &MainWindow::openExperiment);
+  open_recording_ = file->addAction(tr("Open recording…"), QKeySequence::Open, this,
+                                    &MainWindow::chooseRecording);
+  open_recording_->setEnabled(false);  // until setRecordingSource()
   file->addAction(tr("Open recordings folder"), this, &MainWindow::openRecordingFolder);
   file->addAction(tr("Recording folder…"), this, &MainWindow::chooseRecordingFolder);
   record_runs_ = file->addAction(tr("Record runs"));
@@ -252,6 +266,8 @@ void MainWindow::wireSignals() {
   });
   connect(simulator_, &SimulatorPanel::optionsChanged, this, &MainWindow::applySimulatorOptions);
   connect(experiment_, &ExperimentPanel::openRequested, this, &MainWindow::openExperiment);
+  connect(replay_bar_, &ReplayBar::timeChanged, this, &MainWindow::showReplayAt);
+  connect(replay_bar_, &ReplayBar::liveRequested, this, &MainWindow::leaveReplay);
   connect(experiment_, &ExperimentPanel::runRequested, this, &MainWindow::runExperiment);
   connect(experiment_, &ExperimentPanel::abortRequested, this, &MainWindow::emergencyStop);
   connect(simulator_, &SimulatorPanel::resetCraneRequested, this, [this] {
@@ -307,6 +323,8 @@ void MainWindow::applySimulatorOptions(const SimulatorOptions& options) {
 }
 
 void MainWindow::connectTo(const QString& backend_uri) {
+  endReplay();  // the plots and the 3D view become live again
+  live_backend_ = backend_uri;
   plots_->clear();  // a new connection restarts the loop's clock at 0
   move_ = MoveTracker{};
   std::string error;
@@ -539,6 +557,98 @@ void MainWindow::openExperiment() {
       QFileDialog::getOpenFileName(this, tr("Open experiment"), options_.experiments_folder,
                                    tr("Experiment files (*.json);;All files (*)"));
   if (!path.isEmpty()) loadExperiment(path);
+}
+
+void MainWindow::setRecordingSource(RecordingSource* source) {
+  recordings_ = source;
+  open_recording_->setEnabled(source != nullptr);
+  setAcceptDrops(source != nullptr);
+}
+
+void MainWindow::chooseRecording() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open recording"),
+                                                    QString::fromStdString(link_.recordingFolder()),
+                                                    tr("Recordings (*.csv);;All files (*)"));
+  if (!path.isEmpty()) openRecording(path);
+}
+
+bool MainWindow::openRecording(const QString& path) {
+  const auto refuse = [this](const QString& why) {
+    statusBar()->showMessage(tr("Recording not opened: %1").arg(why), 10000);
+    return false;
+  };
+  if (!recordings_) return refuse(tr("this window reads no recordings"));
+  const LoopState state = link_.status().state;
+  if (link_.connected() && (state == LoopState::kRunning || state == LoopState::kStopping))
+    return refuse(tr("the drives are on: stop the run first"));
+  auto run = std::make_unique<ReplayRun>();
+  std::string error;
+  if (!recordings_->open(path.toStdString(), run.get(), &error))
+    return refuse(QString::fromStdString(error));
+  // The live loop is not touched while replaying: it is disconnected, and says so.
+  if (link_.connected()) link_.disconnect();
+  if (!replay_) live_window_s_ = plots_->windowSeconds();
+  replay_ = std::move(run);
+  plots_->clear();
+  plots_->appendSamples(replay_->samples);
+  const double t0 = replay_->samples.front().t_s, t1 = replay_->samples.back().t_s;
+  // The whole recording: as the window's length when it fits in one (the axes then follow
+  // and fit as live), else on a held time axis.
+  if (t1 - t0 <= 120.0) {
+    plots_->setWindowSeconds(std::max(2.0, std::ceil(t1 - t0)));
+    plots_->autoRange();
+  } else {
+    plots_->showTimeRange(t0, t1);
+  }
+  if (view3d_) view3d_->setStale(false);
+  replay_bar_->setRun(QString::fromStdString(replay_->title),
+                      QString::fromStdString(replay_->summary), t0, t1);
+  replay_bar_->show();
+  QString note = QString::fromStdString(replay_->summary);
+  if (!replay_->warnings.empty())
+    note += tr("; %1").arg(QString::fromStdString(replay_->warnings.front()));
+  statusBar()->showMessage(tr("Replaying %1 (the live loop is disconnected): %2")
+                               .arg(QString::fromStdString(replay_->title), note),
+                           15000);
+  return true;
+}
+
+void MainWindow::showReplayAt(double t_s) {
+  if (!replay_) return;
+  const auto& samples = replay_->samples;
+  const auto at = std::lower_bound(samples.begin(), samples.end(), t_s,
+                                   [](const TelemetrySample& s, double t) { return s.t_s < t; });
+  const TelemetrySample& s = at == samples.end() ? samples.back() : *at;
+  plots_->showCursorAt(s.t_s);
+  if (view3d_) view3d_->setCraneState(s.q, s.t_s);
+}
+
+void MainWindow::endReplay() {
+  if (!replay_) return;
+  replay_bar_->setPlaying(false);
+  replay_bar_->hide();
+  replay_.reset();
+  plots_->hideCursor();
+  plots_->clear();
+  plots_->setWindowSeconds(live_window_s_);
+  plots_->autoRange();
+}
+
+void MainWindow::leaveReplay() {
+  if (!replay_) return;
+  endReplay();
+  if (!live_backend_.isEmpty()) connectTo(live_backend_);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+  const QList<QUrl> urls = e->mimeData()->urls();
+  if (recordings_ && urls.size() == 1 && urls.front().toLocalFile().endsWith(".csv"))
+    e->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+  const QList<QUrl> urls = e->mimeData()->urls();
+  if (!urls.isEmpty()) openRecording(urls.front().toLocalFile());
 }
 
 void MainWindow::showFaultOnce(const LoopStatus& s) {

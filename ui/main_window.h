@@ -5,6 +5,7 @@
 // and redraws; a slower timer reads the loop's status.
 #include <QElapsedTimer>
 #include <QMainWindow>
+#include <memory>
 
 #include "dynamics/plant_model.h"
 #include "runtime/fault.h"
@@ -28,6 +29,9 @@ class MetricsPanel;
 class RunControls;
 class SimulatorPanel;
 class ExperimentPanel;
+class ReplayBar;
+class RecordingSource;
+struct ReplayRun;
 
 struct MainWindowOptions {
   bool with_3d_view = true;       ///< false where no GL is available (offscreen tests)
@@ -57,6 +61,10 @@ class MainWindow : public QMainWindow {
   TuningPanel* tuningPanel() const { return tuning_; }
   SimulatorPanel* simulatorPanel() const { return simulator_; }
   ExperimentPanel* experimentPanel() const { return experiment_; }
+  ReplayBar* replayBar() const { return replay_bar_; }
+  /// How recordings are read (app/ sets it; without one, Open recording… is not offered).
+  void setRecordingSource(RecordingSource* source);
+  bool replaying() const { return replay_ != nullptr; }
   RunControls* runControls() const { return run_; }
   LivePlotPanel* plots() const { return plots_; }
   CraneView3D* view3d() const { return view3d_; }
@@ -91,11 +99,20 @@ class MainWindow : public QMainWindow {
   bool loadExperiment(const QString& path);
   void runExperiment();
   void openExperiment();
+  /// Replays a recording (docs/gui.md, "Replaying a recording"): refused while the drives
+  /// are on; otherwise the live loop is disconnected for the replay, clearly shown, and
+  /// "Back to live" connects again. False, with the reason in the status bar, if the file
+  /// cannot be replayed.
+  bool openRecording(const QString& path);
+  void chooseRecording();
+  void leaveReplay();
   void exportPlots(const QString& path = {});
   void showAbout();
 
  protected:
   void closeEvent(QCloseEvent* e) override;
+  void dragEnterEvent(QDragEnterEvent* e) override;
+  void dropEvent(QDropEvent* e) override;
 
  private:
   void buildCentre();
@@ -127,6 +144,10 @@ class MainWindow : public QMainWindow {
   void showPoseIn3d();
   void onStatusTick();
   void showExperiment(bool connected, bool idle);
+  /// The replay at time t: the plots' cursor and the 3D crane at the sample there.
+  void showReplayAt(double t_s);
+  /// Back to the live view without connecting (the caller connects, or not).
+  void endReplay();
   void showFaultOnce(const LoopStatus& s);
   void measureFrameRate();
 
@@ -140,6 +161,12 @@ class MainWindow : public QMainWindow {
   MetricsPanel* metrics_ = nullptr;
   SimulatorPanel* simulator_ = nullptr;
   ExperimentPanel* experiment_ = nullptr;
+  ReplayBar* replay_bar_ = nullptr;
+  RecordingSource* recordings_ = nullptr;
+  QAction* open_recording_ = nullptr;
+  std::unique_ptr<ReplayRun> replay_;   ///< the recording replayed, or none (live)
+  QString live_backend_;                ///< what "Back to live" connects to
+  double live_window_s_ = 30.0;         ///< the plots' window before the replay
   SimulatorOptions simulator_applied_;  ///< what the simulator runs with; a refusal reverts to it
   QLabel* fault_banner_ = nullptr;
   QLabel* status_label_ = nullptr;

@@ -21,6 +21,7 @@
 #include "gui/preset_io.h"
 #include "main_window.h"
 #include "output/atomic_file.h"
+#include "recording/replay_loader.h"
 #include "session/runtime_session.h"
 #include "signals/stop_signals.h"
 #include "tuning/tuning_panel.h"
@@ -47,6 +48,7 @@ struct GuiOptions {
   CraneParameters params;       ///< loaded from params_path
   std::string experiment_path;  ///< --experiment: loaded into the Experiment panel
   double run_experiment_after_s = -1;  ///< press the panel's Run after this long
+  std::string open_recording;          ///< --open: replayed at start
 };
 
 /// Saves the screenshot; false, with a message naming the file, if it cannot be written.
@@ -122,6 +124,9 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
             [&](const std::string& f, const std::string& v) {
               o.run_experiment_after_s = cli::parseNumber(f, v, 0, 86400, "seconds in [0, 86400]");
             });
+  ap.option(
+      "--open", "FILE.csv", "replay a recording (the live loop is disconnected meanwhile)",
+      [&](const std::string& f, const std::string& v) { o.open_recording = cli::parsePath(f, v); });
   ap.flag("--no-3d", "no 3D view (remote desktops without OpenGL; benchmarks)",
           [&] { o.no_3d = true; });
   ap.flag("--help", "show this help", [&] { throw cli::UsageError{ap.usage()}; });
@@ -141,6 +146,12 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
     if (!o.experiment_path.empty()) config::loadExperiment(o.experiment_path, o.params);
   } catch (const config::ConfigError& e) {
     throw cli::UsageError{"--experiment: " + e.message};
+  }
+  // Read once here too: a file that cannot be replayed exits 2 before any window opens.
+  if (ui::ReplayRun run; !o.open_recording.empty()) {
+    std::string error;
+    if (!recording::FileRecordingSource().open(o.open_recording, &run, &error))
+      throw cli::UsageError{"--open: " + error};
   }
   if (o.run_experiment_after_s >= 0 && o.experiment_path.empty())
     throw cli::UsageError{"--run-experiment-after needs --experiment FILE"};
@@ -185,6 +196,8 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
   options.experiments_folder = QString::fromStdString(config::shippedFile("experiments"));
   ui::MainWindow window(session, filePresetIo(), options);
   if (!o.experiment_path.empty()) window.loadExperiment(QString::fromStdString(o.experiment_path));
+  recording::FileRecordingSource recordings;
+  window.setRecordingSource(&recordings);
   // Load…/Save… of presets open in the shipped gain sets (build tree or /usr/share/cranelab).
   if (const std::string gains = config::shippedFile("gains"); !gains.empty())
     window.tuningPanel()->setPresetFolder(QString::fromStdString(gains));
@@ -193,6 +206,10 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
   if (o.move_after_s >= 0)
     QTimer::singleShot(static_cast<int>(o.move_after_s * 1000), &window,
                        [&] { window.tuningPanel()->requestMove(); });
+  // After the window connected at start: the replay then disconnects it, as Open would.
+  if (!o.open_recording.empty())
+    QTimer::singleShot(0, &window,
+                       [&] { window.openRecording(QString::fromStdString(o.open_recording)); });
   if (o.run_experiment_after_s >= 0)
     QTimer::singleShot(static_cast<int>(o.run_experiment_after_s * 1000), &window,
                        [&] { window.runExperiment(); });

@@ -48,10 +48,11 @@ target_compile_definitions(ui_tuning_test PRIVATE CRANELAB_TEST_OUTPUT_DIR="${CM
 gtest_discover_tests(ui_tuning_test DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
-# The Experiment panel on the real session and simulator, offscreen (no GL): a run to its
-# end, the same events as the offline runner, an abort, a bad file, a refusal. The panel of a running experiment lands in this
-# build folder.
-add_executable(ui_experiment_test experiment_panel_test.cpp)
+# The experiment workbench on the real session and simulator, offscreen (no GL): the
+# Experiment panel (a run to its end, the same events as the offline runner, an abort, a bad
+# file, a refusal) and the replay of a recording. The panel of a running experiment and the
+# replaying window land in this build folder.
+add_executable(ui_experiment_test experiment_panel_test.cpp replay_test.cpp)
 target_link_libraries(ui_experiment_test PRIVATE cranelab_app Qt6::Test GTest::gtest)
 target_include_directories(ui_experiment_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(ui_experiment_test PRIVATE CRANELAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"

@@ -58,6 +58,7 @@ void ExperimentPanel::display(const ExperimentProgress& p, bool available, bool 
                           : tr("No experiment loaded"));
   name_->setToolTip(QString::fromStdString(p.path));
   bar_->setRange(0, std::max(1, p.steps));
+  bar_->setTextVisible(p.loaded);
   // Steps done: all of them at a successful end, else those before the running one.
   const int done = p.finished && p.succeeded ? p.steps : std::max(0, p.current);
   bar_->setValue(std::min(done, std::max(1, p.steps)));

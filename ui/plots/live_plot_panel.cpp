@@ -31,7 +31,7 @@ constexpr int kInputsPlot = 3;
 /// for a step, the moving reference of an S-curve or a shaped move.
 std::array<double, kChannelCount> channelValues(const TelemetrySample& s) {
   return {s.q[kX],    s.reference[0], s.q[kTheta], s.reference[1], s.q[kAlpha],
-          s.q[kBeta], s.force[0],    s.force[1],  s.duty[0],     s.duty[1]};
+          s.q[kBeta], s.force[0],     s.force[1],  s.duty[0],      s.duty[1]};
 }
 
 /// Tick intervals that fit a plot's height (about 30 px apart): the adapter picks its
@@ -161,6 +161,9 @@ void LivePlotPanel::buildToolbar(QWidget* bar) {
   held_hint_ = new QLabel(tr("axes held: double-click a plot or Ctrl+A to follow again"));
   held_hint_->setObjectName("plotHeldHint");
   held_hint_->setStyleSheet("QLabel { color: #555; font-style: italic; }");
+  // Shown when an axis is held: it may be cut, but must not widen the window.
+  held_hint_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  held_hint_->setToolTip(held_hint_->text());
   row->addWidget(held_hint_);
   row->addStretch(1);
 }
@@ -363,6 +366,11 @@ void LivePlotPanel::showCursorAt(double t) {
   cursor_on_ = true;
   cursor_fraction_ = (t - shown_time_.begin) / shown_time_.span();
   updateCursor();
+}
+
+void LivePlotPanel::showTimeRange(double begin_s, double end_s) {
+  state_.zoomToRect(0, TimeInterval{begin_s, end_s}, nullptr);
+  viewChanged();
 }
 
 void LivePlotPanel::hideCursor() {

@@ -74,6 +74,8 @@ class LivePlotPanel : public QWidget {
   const QVector<QPointF>& drawnPoints(int plot, int series) const { return drawn_[plot][series]; }
   /// The cursor line and readout at time t on every plot (what hovering does).
   void showCursorAt(double t);
+  /// Holds the time axis on [begin, end] s (a replay shows its whole recording).
+  void showTimeRange(double begin_s, double end_s);
   void hideCursor();
 
  public slots:

@@ -1,0 +1,116 @@
+#include "panels/replay_bar.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QTimer>
+#include <algorithm>
+#include <cmath>
+
+namespace cranelab::ui {
+namespace {
+constexpr double kSpeeds[] = {0.25, 0.5, 1.0, 2.0, 4.0};
+constexpr int kTickMs = 20;  // the clock's step while playing; the frame timer redraws
+}  // namespace
+
+ReplayBar::ReplayBar(QWidget* parent) : QWidget(parent) {
+  auto* row = new QHBoxLayout(this);
+  row->setContentsMargins(6, 2, 6, 2);
+  title_ = new QLabel;
+  title_->setStyleSheet("font-weight: bold; color: #1a5fb4;");
+  title_->setMaximumWidth(280);  // a long file name must not widen the window
+  title_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  play_ = new QPushButton(tr("▶ Play"));
+  play_->setCheckable(true);
+  slider_ = new QSlider(Qt::Horizontal);
+  slider_->setRange(0, kSliderSteps);
+  slider_->setMinimumWidth(120);
+  clock_ = new QLabel;
+  clock_->setMinimumWidth(130);
+  speed_ = new QComboBox;
+  for (const double s : kSpeeds) speed_->addItem(QString("%1×").arg(s), s);
+  speed_->setCurrentIndex(2);
+  speed_->setToolTip(tr("Replay speed"));
+  live_ = new QPushButton(tr("Back to live"));
+  live_->setToolTip(tr("Leave the replay and connect to the crane again"));
+  row->addWidget(title_);
+  row->addWidget(play_);
+  row->addWidget(slider_, 1);
+  row->addWidget(clock_);
+  row->addWidget(speed_);
+  row->addWidget(live_);
+  timer_ = new QTimer(this);
+  timer_->setInterval(kTickMs);
+  connect(timer_, &QTimer::timeout, this, &ReplayBar::tick);
+  connect(play_, &QPushButton::toggled, this, &ReplayBar::setPlaying);
+  connect(slider_, &QSlider::valueChanged, this,
+          [this](int v) { setTime(t0_s_ + (t1_s_ - t0_s_) * v / kSliderSteps); });
+  connect(live_, &QPushButton::clicked, this, &ReplayBar::liveRequested);
+}
+
+void ReplayBar::setRun(const QString& title, const QString& summary, double t0_s, double t1_s) {
+  setPlaying(false);
+  const QString text = tr("Replaying %1").arg(title);
+  title_->setText(title_->fontMetrics().elidedText(text, Qt::ElideMiddle, 280));
+  title_->setMinimumWidth(std::min(280, title_->fontMetrics().horizontalAdvance(text)));
+  title_->setToolTip(summary);
+  setToolTip(summary);
+  t0_s_ = t0_s;
+  t1_s_ = std::max(t1_s, t0_s + 1e-3);
+  setTime(t0_s);
+}
+
+void ReplayBar::setTime(double t_s) {
+  const double t = std::clamp(t_s, t0_s_, t1_s_);
+  t_s_ = t;
+  {
+    const QSignalBlocker quiet(slider_);
+    slider_->setValue(static_cast<int>(std::lround((t - t0_s_) / (t1_s_ - t0_s_) * kSliderSteps)));
+  }
+  showTime();
+  emit timeChanged(t);
+}
+
+bool ReplayBar::playing() const {
+  return timer_->isActive();
+}
+
+void ReplayBar::setPlaying(bool on) {
+  if (on && t_s_ >= t1_s_) setTime(t0_s_);  // Play at the end starts over
+  {
+    const QSignalBlocker quiet(play_);
+    play_->setChecked(on);
+  }
+  play_->setText(on ? tr("⏸ Pause") : tr("▶ Play"));
+  if (on) {
+    wall_.start();
+    timer_->start();
+  } else {
+    timer_->stop();
+  }
+}
+
+double ReplayBar::speed() const {
+  return speed_->currentData().toDouble();
+}
+
+void ReplayBar::setSpeed(double factor) {
+  const int i = speed_->findData(factor);
+  if (i >= 0) speed_->setCurrentIndex(i);
+}
+
+void ReplayBar::tick() {
+  // The wall clock, not the timer's count: a late tick does not slow the replay down.
+  const double dt = wall_.restart() / 1000.0;
+  setTime(t_s_ + dt * speed());
+  if (t_s_ >= t1_s_) setPlaying(false);
+}
+
+void ReplayBar::showTime() {
+  clock_->setText(tr("t %1 s of %2 s").arg(t_s_, 0, 'f', 2).arg(t1_s_, 0, 'f', 1));
+}
+
+}  // namespace cranelab::ui

@@ -1,0 +1,32 @@
+#pragma once
+// Opening a recording for replay: what the GUI gets from a file (ui/ reads no files; app/
+// implements this with app/recording/recording_file.h). A recording of the loop or a
+// `cranelab simulate --out` CSV; older recordings without some columns still open.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "runtime/telemetry_ring.h"
+
+namespace cranelab::ui {
+
+struct ReplayRun {
+  std::string path;
+  std::string title;    ///< "run-20261216-032106-simulator.csv"
+  std::string summary;  ///< one line: controller, backend, start, duration, experiment
+  /// Every row as a sample (q, qd, force, duty, reference, diagnostics; fresh and fault
+  /// where the file has them), in file order.
+  std::vector<TelemetrySample> samples;
+  /// The side file's events that are marks and step ends of an experiment: (t, text).
+  std::vector<std::pair<double, std::string>> marks;
+  std::vector<std::string> warnings;  ///< what was read but looked wrong
+};
+
+class RecordingSource {
+ public:
+  virtual ~RecordingSource() = default;
+  /// False with the reason (naming the file, line and column) when it cannot be replayed.
+  virtual bool open(const std::string& csv_path, ReplayRun* out, std::string* error) = 0;
+};
+
+}  // namespace cranelab::ui
