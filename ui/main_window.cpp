@@ -620,7 +620,9 @@ void MainWindow::showReplayAt(double t_s) {
                                    [](const TelemetrySample& s, double t) { return s.t_s < t; });
   const TelemetrySample& s = at == samples.end() ? samples.back() : *at;
   plots_->showCursorAt(s.t_s);
-  if (view3d_) view3d_->setCraneState(s.q, s.t_s);
+  if (!view3d_) return;
+  view3d_->setCraneState(s.q, s.t_s);
+  view3d_->setStale(!s.fresh);  // as live: a held (not measured) row is drawn as such
 }
 
 void MainWindow::endReplay() {
@@ -637,7 +639,8 @@ void MainWindow::endReplay() {
 void MainWindow::leaveReplay() {
   if (!replay_) return;
   endReplay();
-  if (!live_backend_.isEmpty()) connectTo(live_backend_);
+  // Where the window was connected before, else what the Connection panel selects.
+  connectTo(live_backend_.isEmpty() ? connection_->selectedBackend() : live_backend_);
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* e) {

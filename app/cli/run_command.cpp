@@ -200,9 +200,13 @@ int report(const RunOptions& o, const app::RuntimeSession& session, LoopState en
   // A failed recording is said even when the run also faulted: both are lost data.
   if (!recording_failure.empty())
     err << o.command << ": recording failed: " << recording_failure << "\n";
-  if (end_state == LoopState::kFault || end_state == LoopState::kEstopped) {
-    err << o.command << ": fault: " << faultMessage(at_end.fault)
-        << (at_end.fault_detail[0] ? std::string(": ") + at_end.fault_detail : std::string())
+  // A fault that ended an experiment can stop the watch a step before the loop's status
+  // shows it: the status after the stop ramp has it then.
+  const LoopStatus& faulted = at_end.fault != FaultCode::kNone ? at_end : status;
+  if (end_state == LoopState::kFault || end_state == LoopState::kEstopped ||
+      (experiment != nullptr && faulted.fault != FaultCode::kNone)) {
+    err << o.command << ": fault: " << faultMessage(faulted.fault)
+        << (faulted.fault_detail[0] ? std::string(": ") + faulted.fault_detail : std::string())
         << "\n";
     return kExitFault;
   }
@@ -344,7 +348,11 @@ int runOfflineExperiment(const std::vector<std::string>& run_args, std::ostream&
   RunOptions o;
   if (const std::optional<int> status = parseOrExit(run_args, "cranelab simulate", &o, out, err))
     return *status;
-  o.free_run = true;  // on the simulator, as fast as it computes
+  o.free_run = true;             // on the simulator, as fast as it computes
+  if (!o.backend.simulated()) {  // experimentRunArgs refuses --backend; kept as the last guard
+    err << o.command << ": an offline experiment runs on the simulator only\n";
+    return 2;
+  }
   return runLoop(o, out, err);
 }
 

@@ -1,5 +1,6 @@
 #include "cli/simulate_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -148,24 +149,31 @@ std::string writeMetrics(const SimulateOptions& opt, const SimulationOutcome& ou
 }  // namespace
 
 namespace {
-/// simulate's options that have no meaning for an experiment, which runs the loop on the
-/// built-in simulator (the crane, its friction and drives are the simulator's).
-const char* const kNotWithExperiment[] = {"--params",   "--plant",    "--model",
-                                          "--friction", "--actuator", "--x0",
-                                          "--theta0",   "--dt",       "--metrics"};
+/// simulate's options that also mean something for an experiment, which runs the loop on
+/// the built-in simulator: the controller and reference, the simulator's initial swing, the
+/// target before the first move, the duration and --out (run's --record). Anything else of
+/// simulate's (the crane, its model, friction, drives, step) or of run's (--backend,
+/// --priority, ...: a free-running loop must never drive a real crane) is refused.
+const char* const kWithExperiment[] = {
+    "--experiment", "--out",   "--duration", "--xd",         "--thetad",
+    "--controller", "--gains", "--epsilon",  "--set",        "--reaching-free",
+    "--trajectory", "--vmax",  "--amax",     "--jmax",       "--shaper",
+    "--alpha0",     "--beta0", "--x-dot0",   "--theta-dot0", "--alpha-dot0",
+    "--beta-dot0",  "--help"};
 
 /// `simulate --experiment ...` as run's options: --out is run's --record.
 std::vector<std::string> experimentRunArgs(const std::vector<std::string>& args) {
   std::vector<std::string> run_args;
   for (const std::string& a : args) {
     const std::string flag = a.substr(0, a.find('='));
-    for (const char* refused : kNotWithExperiment)
-      if (flag == refused)
-        throw UsageError{flag +
-                         " cannot be used with --experiment: an experiment runs the loop "
-                         "on the built-in simulator, as `cranelab run --backend sim` does "
-                         "(docs/experiments.md)"};
-    run_args.push_back(flag == "--out" ? "--record" + a.substr(flag.size()) : a);
+    const bool is_flag = flag.rfind("--", 0) == 0;
+    if (is_flag && std::find(std::begin(kWithExperiment), std::end(kWithExperiment), flag) ==
+                       std::end(kWithExperiment))
+      throw UsageError{flag +
+                       " cannot be used with --experiment: an experiment runs the loop "
+                       "on the built-in simulator (docs/experiments.md); run it on a crane with "
+                       "`cranelab run --experiment`"};
+    run_args.push_back(is_flag && flag == "--out" ? "--record" + a.substr(flag.size()) : a);
   }
   return run_args;
 }

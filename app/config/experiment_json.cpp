@@ -39,6 +39,8 @@ class StepReader {
       if (!keys.contains(k))
         fail("unknown field '" + k.toStdString() + "' (expected " + keys.join(", ").toStdString() +
              ")");
+    if (body_.contains("comment") && !body_.value("comment").isString())
+      fail("field 'comment' must be a string, not " + jsonTypeName(body_.value("comment")));
   }
 
   /// A number in [lo, hi] at `key`; `fallback` when absent (none: required).
@@ -120,16 +122,17 @@ ControllerSettings readController(const QJsonValue& v, const StepReader& step, c
   if (const QJsonValue g = r.body().value("gains"); !g.isUndefined()) {
     if (!g.isString() || g.toString().isEmpty())
       r.fail("field 'gains' must be a gains file or a preset name, e.g. \"smc-default\"");
+    GainsFile file;
     try {
-      const GainsFile file = loadGainsFile(gainsPath(g.toString().toStdString(), c), id);
-      if (file.settings.controller != id)
-        r.fail("field 'gains': the file is for " +
-               std::string(controllerInfo(file.settings.controller).name) + ", not " +
-               controllerInfo(id).name);
-      s = file.settings;
+      file = loadGainsFile(gainsPath(g.toString().toStdString(), c), id);
     } catch (const ConfigError& e) {
       r.fail("field 'gains': " + e.message);
     }
+    if (file.settings.controller != id)
+      r.fail("field 'gains': the file is for " +
+             std::string(controllerInfo(file.settings.controller).name) + ", not " +
+             controllerInfo(id).name);
+    s = file.settings;
   }
   if (const QJsonValue set = r.body().value("set"); !set.isUndefined()) {
     if (!set.isObject()) r.fail("field 'set' must be an object of parameter values");
@@ -182,7 +185,9 @@ void readSettle(const StepReader& r, ExperimentStep* s) {
   c.swing_rad = units::radians(
       r.number("swing_deg", 0.001, 90, "degrees in [0.001, 90]", units::degrees(c.swing_rad)));
   c.hold_s = r.number("hold_s", 0, 600, "seconds in [0, 600]", c.hold_s);
-  c.timeout_s = r.number("timeout_s", 0.001, 86400, "seconds in (0, 86400]", c.timeout_s);
+  c.timeout_s = r.number("timeout_s", 0.001, 86400, "seconds in [0.001, 86400]", c.timeout_s);
+  if (c.hold_s > c.timeout_s)
+    r.fail("field 'hold_s' must not exceed 'timeout_s' (the step could never end done)");
   c.abort_on_timeout = r.choice("on_timeout", {"abort", "continue"}, "abort") == "abort";
 }
 
@@ -190,7 +195,7 @@ void readMark(const QJsonValue& v, const StepReader& step, ExperimentStep* s) {
   const std::string name = v.toString().toStdString();
   if (!v.isString() || name.empty() || name.size() >= s->label.size())
     step.fail("'mark' must be a name of 1 to " + std::to_string(s->label.size() - 1) +
-              " characters");
+              " bytes (UTF-8; as many ASCII characters)");
   std::memcpy(s->label.data(), name.data(), name.size());
 }
 
@@ -287,6 +292,10 @@ void readSteps(const QJsonValue& v, Context& c, int repetition, int depth, const
 Experiment experimentFromJson(const QJsonObject& o, const CraneParameters& params,
                               const std::string& folder, const std::string& where) {
   rejectUnknownKeys(o, {"format", "version", "name", "description", "steps", "comment"}, where);
+  for (const char* text : {"name", "description", "comment"})
+    if (o.contains(text) && !o.value(text).isString())
+      throw ConfigError{where + ": field '" + text + "' must be a string, not " +
+                        jsonTypeName(o.value(text))};
   if (o.value("format").toString() != "cranelab-experiment")
     throw ConfigError{where + ": field 'format' must be \"cranelab-experiment\""};
   const QJsonValue version = o.value("version");

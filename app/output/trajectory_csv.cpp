@@ -10,26 +10,36 @@
 
 namespace cranelab::output {
 namespace {
-/// A stable, comma-free name for the fault column.
-const char* faultColumn(FaultCode code) {
-  static const char* const kNames[] = {"none",
-                                       "emergency_stop",
-                                       "sensor_timeout",
-                                       "backend_read_error",
-                                       "backend_write_error",
-                                       "backend_activate_error",
-                                       "backend_deactivate_error",
-                                       "device_fault",
-                                       "device_watchdog",
-                                       "limit_switch",
-                                       "swing_limit",
-                                       "non_finite_measurement",
-                                       "non_finite_command",
-                                       "control_law_error"};
-  const auto i = static_cast<std::size_t>(code);
-  return i < std::size(kNames) ? kNames[i] : "other";
-}
+/// The fault column's names, by FaultCode (stable: recordings are read by them).
+const char* const kFaultColumnNames[] = {"none",
+                                         "emergency_stop",
+                                         "sensor_timeout",
+                                         "backend_read_error",
+                                         "backend_write_error",
+                                         "backend_activate_error",
+                                         "backend_deactivate_error",
+                                         "device_fault",
+                                         "device_watchdog",
+                                         "limit_switch",
+                                         "swing_limit",
+                                         "non_finite_measurement",
+                                         "non_finite_command",
+                                         "control_law_error"};
 }  // namespace
+
+const char* faultColumn(FaultCode code) {
+  const auto i = static_cast<std::size_t>(code);
+  return i < std::size(kFaultColumnNames) ? kFaultColumnNames[i] : "other";
+}
+
+bool faultFromColumn(std::string_view name, FaultCode* out) {
+  for (std::size_t i = 0; i < std::size(kFaultColumnNames); ++i)
+    if (name == kFaultColumnNames[i]) {
+      *out = static_cast<FaultCode>(i);
+      return true;
+    }
+  return false;
+}
 
 namespace {
 const char* const kCommonHeader =

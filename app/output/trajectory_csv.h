@@ -14,12 +14,18 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "output/row_file.h"
 #include "runtime/telemetry_ring.h"
 #include "sim/closed_loop_simulation.h"
 
 namespace cranelab::output {
+
+/// The recording's `fault` column: a stable, comma-free name per FaultCode ("none",
+/// "emergency_stop", ...; "other" beyond the list), and back (false for an unknown name).
+const char* faultColumn(FaultCode code);
+bool faultFromColumn(std::string_view name, FaultCode* out);
 
 /// The columns of a simulation's file after U_theta.
 struct SimulationColumns {

@@ -10,6 +10,7 @@
 #include <QStringList>
 
 #include "control/controller_registry.h"
+#include "output/trajectory_csv.h"
 #include "recording/recording_file.h"
 
 namespace cranelab::recording {
@@ -30,13 +31,15 @@ struct Columns {
   std::array<const std::vector<double>*, 2> reference;
   const std::vector<double>* fresh;
   const RecordingColumn* controller;
+  const RecordingColumn* fault;
 };
 
 Columns columnsOf(const Recording& r) {
   static const char* const kCommon[] = {"x",     "theta",     "alpha",     "beta",
                                         "x_dot", "theta_dot", "alpha_dot", "beta_dot",
                                         "F_x",   "F_theta",   "U_x",       "U_theta"};
-  Columns c{numbers(r, "t"), {}, {}, {}, numbers(r, "fresh"), r.column("controller")};
+  Columns c{numbers(r, "t"),  {}, {}, {}, numbers(r, "fresh"), r.column("controller"),
+            r.column("fault")};
   for (std::size_t i = 0; i < c.state_force_duty.size(); ++i) {
     c.state_force_duty[i] = numbers(r, kCommon[i]);
     if (c.state_force_duty[i] == nullptr)
@@ -71,7 +74,16 @@ TelemetrySample sampleAt(const Columns& c, std::size_t row) {
   s.setpoint = s.reference;
   s.fresh = c.fresh == nullptr || (*c.fresh)[row] != 0.0;
   if (c.controller != nullptr) s.controller = std::max(0, findController(c.controller->text(row)));
-  s.state = s.duty.isZero() ? LoopState::kIdle : LoopState::kRunning;
+  if (c.fault != nullptr && c.fault->is_text &&
+      !output::faultFromColumn(c.fault->text(row), &s.fault))
+    s.fault = FaultCode::kNone;
+  // Not a column: inferred (a latched fault, else driving while a duty is applied).
+  if (s.fault == FaultCode::kEmergencyStop)
+    s.state = LoopState::kEstopped;
+  else if (s.fault != FaultCode::kNone)
+    s.state = LoopState::kFault;
+  else
+    s.state = s.duty.isZero() ? LoopState::kIdle : LoopState::kRunning;
   return s;
 }
 
@@ -122,6 +134,11 @@ bool FileRecordingSource::open(const std::string& csv_path, ui::ReplayRun* out,
     run.summary = summaryOf(r, run.samples.back().t_s - run.samples.front().t_s);
     run.marks = marksOf(r.metadata);
     run.warnings = r.warnings;
+    if (const RecordingColumn* names = r.column("controller"); names != nullptr && names->is_text)
+      for (const std::string& name : names->labels)
+        if (findController(name) < 0)
+          run.warnings.push_back("unknown controller '" + name + "' (shown as " +
+                                 controllerInfo(0).name + ")");
     *out = std::move(run);
     return true;
   } catch (const RecordingError& e) {

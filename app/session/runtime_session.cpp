@@ -141,6 +141,9 @@ bool RuntimeSession::start(std::string* why_not) {
   // A recording that failed is closed before the next run (the drives are off now): the new
   // run gets a file of its own instead of continuing one that drops every row.
   if (recorder_.active() && recorder_.failed()) finishRecording("write failed");
+  // An experiment's run gets a recording of its own, and so does the run after it: a start
+  // within the previous recording's tail does not continue a file of another protocol.
+  if (recorder_.active() && recording_experiment_ != experiment_) finishRecording("next run");
   if (config_.auto_record && recording_enabled_ && !recorder_.active()) {
     std::string error;
     if (!beginRecording(&error)) {
@@ -169,7 +172,7 @@ void RuntimeSession::setParameters(const RuntimeParameters& p) {
   if (!loop_) return;
   // An experiment in command: the set waits (the GUI's Experiment panel sends it at the end),
   // so that a knob cannot plan a move to another target in the middle of a protocol.
-  if (experiment_ != nullptr && experiment_->started() && !experiment_->finished()) return;
+  if (experiment_ != nullptr && !experiment_->finished()) return;
   if (loop_->setParameters(p) == 0) return;  // refused by the loop: nothing changed
   recorder_.note(loop_->status().t_s, "parameters", output::runtimeParametersToJson(p));
 }
@@ -205,11 +208,14 @@ std::size_t RuntimeSession::drainTelemetry(std::vector<TelemetrySample>* out) {
 void RuntimeSession::drainExperimentEvents() {
   std::vector<ExperimentEvent> fresh;
   ExperimentEvent e;
+  // Read before popping: every event of a finished experiment was pushed before its flag
+  // was set, so once seen here they are all popped below, and the GUI may let it go.
+  const bool finished = experiment_ != nullptr && experiment_->finished();
   while (experiment_ != nullptr && experiment_->popEvent(&e)) {
     recorder_.noteEvent(output::experimentEventToJson(e));
     fresh.push_back(e);
   }
-  experiment_controls_->poll(fresh);
+  experiment_controls_->poll(fresh, finished);
   // takeExperimentEvents() is the command line's: only its experiment's events are kept.
   if (config_.loop.experiment != nullptr)
     experiment_events_.insert(experiment_events_.end(), fresh.begin(), fresh.end());
@@ -267,9 +273,8 @@ bool RuntimeSession::beginRecording(std::string* error) {
   }
   next_recording_.clear();
   last_recording_ = path;
-  // Counted from the first driving sample: the idle steps before the drives come on (many
-  // in a free-running loop) do not end the recording before its run.
-  idle_samples_since_run_ = -1;
+  idle_samples_since_run_ = 0;
+  recording_experiment_ = experiment_;
   failure_reported_ = false;
   return true;  // an earlier failure stays until the operator acknowledges it
 }

@@ -67,7 +67,8 @@ class RuntimeSession final : public ui::RuntimeLink {
   void reset() override;
   void emergencyStop() override;
 
-  /// Held (kept, not sent) while an experiment is in command.
+  /// Held (kept, not sent) while an experiment is armed or in command, the safety limits
+  /// with the rest; sent when it has ended (the GUI's Experiment panel).
   void setParameters(const RuntimeParameters& p) override;
   RuntimeParameters parameters() const override;
   LoopStatus status() const override;
@@ -137,11 +138,12 @@ class RuntimeSession final : public ui::RuntimeLink {
   /// Before loop_: its sequencers outlive the loop that may hold one.
   std::unique_ptr<SessionExperimentControls> experiment_controls_;
   ExperimentSequencer* experiment_ = nullptr;  ///< whose events are drained, or none
+  const ExperimentSequencer* recording_experiment_ = nullptr;  ///< the recording's experiment
   std::unique_ptr<ControlLoop> loop_;
   recording::RunRecorder recorder_;
   std::string next_recording_;
   std::string last_recording_;
-  long idle_samples_since_run_ = -1;  ///< -1: no run recorded, or its drives not yet on
+  long idle_samples_since_run_ = -1;  ///< -1: no run being recorded
   LinkCounters last_counters_;        ///< of the last backend, after disconnect()
   LoopStatus last_status_;            ///< of the last loop, after disconnect() (after the ramp)
   bool recording_enabled_ = true;

@@ -27,6 +27,10 @@ std::string experimentEventText(const ExperimentEvent& e) {
 }
 
 bool SessionExperimentControls::load(const std::string& path, std::string* error) {
+  if (!runs_.empty() && runs_.back()->started() && !runs_.back()->finished()) {
+    if (error) *error = "an experiment is running: abort it or wait for its end";
+    return false;
+  }
   try {
     Experiment e = config::loadExperiment(path, session_.config_.params);
     if (e.name.empty()) e.name = std::filesystem::path(path).stem().string();
@@ -71,11 +75,16 @@ void SessionExperimentControls::abort() {
   session_.emergencyStop();
 }
 
-void SessionExperimentControls::poll(const std::vector<ExperimentEvent>& events) {
+void SessionExperimentControls::poll(const std::vector<ExperimentEvent>& events, bool finished) {
   if (!events.empty()) last_event_ = experimentEventText(events.back());
-  if (!restore_parameters_ || runs_.empty() || !runs_.back()->finished()) return;
+  if (!restore_parameters_ || runs_.empty()) return;
   const LoopState state = session_.status().state;
-  if (state == LoopState::kRunning || state == LoopState::kStopping) return;
+  const bool latched = state == LoopState::kFault || state == LoopState::kEstopped;
+  if (!runs_.back()->started() && latched) {
+    last_event_ = "not started: a fault latched before the drives came on";
+  } else if (!finished || state == LoopState::kRunning || state == LoopState::kStopping) {
+    return;
+  }
   restore_parameters_ = false;
   session_.useExperiment(nullptr);
   session_.setParameters(session_.parameters());
@@ -95,6 +104,7 @@ ui::ExperimentProgress SessionExperimentControls::progress() const {
   p.running = run.started() && !p.finished;
   p.succeeded = run.succeeded();
   p.current = run.currentIndex();
+  p.done = p.succeeded ? p.steps : std::max(0, p.running ? p.current : run.lastStartedIndex());
   if (p.current >= 0) {
     const ExperimentStep& s = run.plan().steps[static_cast<std::size_t>(p.current)];
     p.current_text = "step " + std::to_string(p.current + 1) + " of " + std::to_string(p.steps) +

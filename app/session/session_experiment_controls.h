@@ -2,7 +2,8 @@
 // The experiment capability of a RuntimeSession (ui/session/experiment_controls.h), for the
 // GUI's Experiment panel: the loaded file, and one sequencer per run of it. The loop may
 // hold a sequencer for a step after it was replaced, so every one made lives as long as
-// this object (a few kB each), which the session destroys after its loop.
+// this object, which the session destroys after its loop: a copy of the plan and a ring of
+// two events per step each (about 0.9 kB per step).
 #include <memory>
 #include <vector>
 
@@ -25,7 +26,9 @@ class SessionExperimentControls final : public ui::ExperimentControls {
   /// GUI thread, at frame rate: the last event's text; once a run of it has ended and the
   /// drives are off, the operator's own parameters go back to the loop (the experiment
   /// moved the set-point and maybe switched the controller).
-  void poll(const std::vector<ExperimentEvent>& events);
+  /// `finished`: the experiment had finished before `events` were drained (all are in).
+  /// A run whose start the loop dropped (a fault latched first) is disarmed here.
+  void poll(const std::vector<ExperimentEvent>& events, bool finished);
 
  private:
   RuntimeSession& session_;

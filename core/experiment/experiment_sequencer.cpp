@@ -17,7 +17,8 @@ const char* eventOutcomeName(ExperimentEvent::Outcome outcome) {
 }
 
 ExperimentSequencer::ExperimentSequencer(Experiment plan, std::size_t event_capacity)
-    : plan_(std::move(plan)), events_(event_capacity) {}
+    : plan_(std::move(plan)),
+      events_(event_capacity > 0 ? event_capacity : 2 * plan_.steps.size() + 2) {}
 
 void ExperimentSequencer::step(double t_s, const CraneState& x, ExperimentTarget& target) {
   if (finished()) return;
@@ -46,6 +47,7 @@ void ExperimentSequencer::step(double t_s, const CraneState& x, ExperimentTarget
 bool ExperimentSequencer::begin(std::size_t i, double t_s, ExperimentTarget& target) {
   const ExperimentStep& s = plan_.steps[i];
   current_.store(static_cast<int>(i), std::memory_order_release);
+  last_started_.store(static_cast<int>(i), std::memory_order_release);
   publish(static_cast<int>(i), ExperimentEvent::Phase::kStart, ExperimentEvent::Outcome::kDone,
           t_s);
   step_started_t_s_ = t_s;
@@ -81,8 +83,8 @@ bool ExperimentSequencer::begin(std::size_t i, double t_s, ExperimentTarget& tar
 bool ExperimentSequencer::ended(double t_s, const CraneState& x, const ExperimentTarget& target,
                                 ExperimentEvent::Outcome* outcome) {
   const ExperimentStep& s = plan_.steps[static_cast<std::size_t>(currentIndex())];
-  // The loop's clock is a sum of periods: half a period of slack keeps an end due at
-  // exactly t from slipping to the next step by rounding.
+  // The loop's clock is a multiple of its period, the end a sum of durations: a microsecond
+  // of slack keeps an end due at exactly t from slipping to the next step by rounding.
   constexpr double kSlack_s = 1e-6;
   if (s.kind == StepKind::kMove || s.kind == StepKind::kWait)
     return t_s + kSlack_s >= step_ends_t_s_;

@@ -7,7 +7,8 @@
 // The loop hands it an ExperimentTarget, through which the steps act: switch the
 // controller, plan a move, push the payload, change the simulated crane. step() and
 // abort() never allocate or block (loop thread); events go to a lock-free ring that one
-// other thread drains with popEvent(). A full ring drops the event and counts it.
+// other thread drains with popEvent(), sized for all of the run's events (a smaller ring,
+// for tests, drops what does not fit and counts it).
 #include <atomic>
 #include <cstdint>
 
@@ -51,7 +52,9 @@ const char* eventOutcomeName(ExperimentEvent::Outcome outcome);  ///< "done", "t
 
 class ExperimentSequencer {
  public:
-  explicit ExperimentSequencer(Experiment plan, std::size_t event_capacity = 4096);
+  /// `event_capacity` 0: room for every event the plan can make (two per step and two for
+  /// the experiment), so that none is ever dropped whenever the consumer drains.
+  explicit ExperimentSequencer(Experiment plan, std::size_t event_capacity = 0);
   ExperimentSequencer(const ExperimentSequencer&) = delete;
   ExperimentSequencer& operator=(const ExperimentSequencer&) = delete;
 
@@ -69,6 +72,8 @@ class ExperimentSequencer {
   bool succeeded() const { return finished() && !failed_.load(std::memory_order_acquire); }
   /// The step running now (index into plan().steps), -1 before and after.
   int currentIndex() const { return current_.load(std::memory_order_acquire); }
+  /// The last step started (also after the end: where an aborted run stopped), -1 before.
+  int lastStartedIndex() const { return last_started_.load(std::memory_order_acquire); }
   const Experiment& plan() const { return plan_; }
 
   /// One thread (the consumer): the next event, false when none is waiting.
@@ -95,6 +100,7 @@ class ExperimentSequencer {
   std::atomic<bool> finished_{false};
   std::atomic<bool> failed_{false};
   std::atomic<int> current_{-1};
+  std::atomic<int> last_started_{-1};
 };
 
 }  // namespace cranelab

@@ -63,7 +63,7 @@ struct LoopConfig {
   /// stops as on stop(): the duty ramps to zero, then the drives go off.
   ExperimentSequencer* experiment = nullptr;
   /// The drives start at the first position, as if start() had been posted before launch
-  /// (batch runs on the simulator: no idle steps before the run).
+  /// (batch runs on the simulator: no idle steps before the run), and only that once.
   bool start_at_launch = false;
 };
 

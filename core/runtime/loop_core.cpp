@@ -49,7 +49,8 @@ LoopCore::LoopCore(HardwareInterface& hw, const LoopConfig& config,
       setpoint_(initial.setpoint),
       estimator_(withBackendCounts(config.estimator, hw)),
       supervisor_(initial.limits, config.period_s),
-      start_pending_(config.start_at_launch) {
+      start_pending_(config.start_at_launch),
+      single_run_(config.start_at_launch) {
   for (std::size_t i = 0; i < controllerRegistry().size(); ++i)
     controllers_.push_back(makeController(static_cast<ControllerId>(i), *nominal_));
   // Off the loop: the initial set may come unprepared (e.g. straight from defaults).
@@ -88,7 +89,10 @@ std::uint32_t LoopCore::step(double t_s, double dt_s, ParameterExchange& paramet
 
 void LoopCore::end(double t_s, double dt_s) {
   // The loop ended before the experiment.
-  if (ExperimentSequencer* e = experiment_.load(std::memory_order_acquire)) e->abort(t_s);
+  if (ExperimentSequencer* e = experiment_.load(std::memory_order_acquire)) {
+    e->abort(t_s);
+    restoreSimulatedPlant(*e);
+  }
   if (!drives_active_) return;
   hw_.write(t_s, dt_s, ActuatorCommand{});
   deactivateDrives();
@@ -219,7 +223,8 @@ void LoopCore::handleCommands(std::uint32_t bits, double t_s) {
 }
 
 void LoopCore::startDrives(double t_s) {
-  if (mode_ != Mode::kIdle || supervisor_.latched() != FaultCode::kNone) {
+  if (mode_ != Mode::kIdle || supervisor_.latched() != FaultCode::kNone ||
+      (single_run_ && runs_started_ > 0)) {
     start_pending_ = false;  // start is only meaningful from a healthy idle
     return;
   }
@@ -232,6 +237,7 @@ void LoopCore::startDrives(double t_s) {
   }
   drives_active_ = true;
   mode_ = Mode::kRunning;
+  ++runs_started_;
   reference_ = ReferenceGenerator(reference_.config());
   reference_.plan(t_s, actuated(estimate_.q), setpoint_);
   const Reference r = reference_.at(t_s);
@@ -299,16 +305,37 @@ void LoopCore::raise(FaultCode code, const char* detail) {
 }
 
 void LoopCore::runExperiment(ExperimentSequencer& experiment, double t_s) {
-  if (mode_ != Mode::kRunning || !drives_active_) {
+  if (mode_ != Mode::kRunning || !drives_active_ || supervisor_.latched() != FaultCode::kNone) {
     experiment.abort(t_s);  // nothing once finished or before it started
+    restoreSimulatedPlant(experiment);
     return;
   }
-  const bool was_finished = experiment.finished();
+  const bool was_started = experiment.started(), was_finished = experiment.finished();
   experiment.step(t_s, estimate_, *this);
+  if (!was_started) startControllerAfresh(t_s);
   if (was_finished || !experiment.finished()) return;
+  restoreSimulatedPlant(experiment);
   // The run ends with its experiment, as a stop would end it: the duty ramps to zero.
   mode_ = Mode::kStopping;
   stop_started_t_s_ = t_s;
+}
+
+void LoopCore::startControllerAfresh(double t_s) {
+  // The drives came on in this step: the experiment's first controller and move start as a
+  // run does (initialState for the first reference, no transfer), not as a switch from the
+  // operator's controller and set-point, so every runner starts one file the same way.
+  const Reference r = reference_.at(t_s);
+  z_ = controller_->initialState(estimate_, r);
+  previous_rate_ = controller_->stateRate(estimate_, r, z_);
+  transfer_offset_.setZero();
+}
+
+void LoopCore::restoreSimulatedPlant(const ExperimentSequencer& experiment) {
+  // Payload and friction steps are the experiment's: the simulated crane gets its own
+  // configuration back when the experiment ends, however it ends.
+  if (!experiment.finished() || !plant_changed_ || simulated_ == nullptr) return;
+  simulated_->restoreConfiguredPlant();
+  plant_changed_ = false;
 }
 
 void LoopCore::selectController(const ControllerSettings& settings, double t_s) {
@@ -327,11 +354,15 @@ void LoopCore::pushPayload(Coord axis, double rate_rad_s) {
 }
 
 void LoopCore::setPayloadMassScale(double scale) {
-  if (simulated_ != nullptr) simulated_->setPayloadMassScale(scale);
+  if (simulated_ == nullptr) return;
+  simulated_->setPayloadMassScale(scale);
+  plant_changed_ = true;
 }
 
 void LoopCore::setFriction(bool on) {
-  if (simulated_ != nullptr) simulated_->setFriction(on);
+  if (simulated_ == nullptr) return;
+  simulated_->setFriction(on);
+  plant_changed_ = true;
 }
 
 LoopState LoopCore::state() const {

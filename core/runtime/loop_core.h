@@ -107,6 +107,8 @@ class LoopCore final : private ExperimentTarget {
   void raise(FaultCode code, const char* detail = "");
   /// The experiment's turn in a step: after the commands, before the control law.
   void runExperiment(ExperimentSequencer& experiment, double t_s);
+  void startControllerAfresh(double t_s);
+  void restoreSimulatedPlant(const ExperimentSequencer& experiment);
   // ExperimentTarget: what an experiment's steps do to this loop.
   void selectController(const ControllerSettings& settings, double t_s) override;
   double planMove(const Vec2& target, const TrajectoryConfig& trajectory, double t_s) override;
@@ -142,6 +144,11 @@ class LoopCore final : private ExperimentTarget {
   bool drives_active_ = false;
   bool have_position_ = false;  ///< a fresh frame has arrived since begin()/reset
   bool start_pending_ = false;  ///< start requested before the first position
+  /// LoopConfig::start_at_launch: a batch run, whose drives come on once (a start posted
+  /// after its end must not drive the crane again).
+  const bool single_run_ = false;
+  std::uint32_t runs_started_ = 0;
+  bool plant_changed_ = false;  ///< an experiment changed the simulated payload or friction
   double stop_started_t_s_ = 0.0;
   std::uint8_t inhibited_ = 0;  ///< TravelInhibit bits of the previous step
 

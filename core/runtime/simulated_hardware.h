@@ -21,6 +21,8 @@ class SimulatedHardware {
   /// simulation's liberty, never a real crane's.
   virtual void setPayloadMassScale(double scale) = 0;
   virtual void setFriction(bool on) = 0;
+  /// Loop thread: the payload and friction the simulation was configured with, again.
+  virtual void restoreConfiguredPlant() = 0;
 };
 
 /// The simulation behind a backend, or nullptr if it drives real hardware.

@@ -23,6 +23,7 @@ std::string SimulatedCrane::configProblem(const SimulatedCraneConfig& config) {
 
 SimulatedCrane::SimulatedCrane(const SimulatedCraneConfig& config)
     : config_(config),
+      configured_(config),
       plant_(PlantConfig{config.model, config.friction, ActuatorMode::kPwm},
              simulatedParameters(config)),  // as rebuildPlant()
       sensors_(config.sensors),
@@ -93,6 +94,15 @@ void SimulatedCrane::setPayloadMassScale(double scale) {
 
 void SimulatedCrane::setFriction(bool on) {
   config_.friction = on ? PlantConfig{}.friction : FrictionMode::kOff;
+  rebuildPlant();
+}
+
+void SimulatedCrane::restoreConfiguredPlant() {
+  if (config_.payload_mass_scale == configured_.payload_mass_scale &&
+      config_.friction == configured_.friction)
+    return;
+  config_.payload_mass_scale = configured_.payload_mass_scale;
+  config_.friction = configured_.friction;
   rebuildPlant();
 }
 

@@ -96,6 +96,8 @@ class SimulatedCrane {
   /// default with its static hold, off = none), the state kept. Rebuilds the plant.
   void setPayloadMassScale(double scale);
   void setFriction(bool on);
+  /// The payload scale and friction of the configuration the crane was made with.
+  void restoreConfiguredPlant();
 
   const CraneState& state() const { return state_; }
   /// Whether the simulated state is still finite (false: the simulation diverged).
@@ -115,7 +117,8 @@ class SimulatedCrane {
   void rebuildPlant();
 
   SimulatedCraneConfig config_;
-  Plant plant_;  ///< PWM drives: force = a U - b q'
+  const SimulatedCraneConfig configured_;  ///< as made: what restoreConfiguredPlant() returns to
+  Plant plant_;                            ///< PWM drives: force = a U - b q'
   SensorModel sensors_;
   CraneState state_;
   HeldInput input_;

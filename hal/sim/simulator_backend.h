@@ -58,8 +58,11 @@ class SimulatorBackend final : public HardwareInterface,
   }
   /// The true simulated state (loop thread, or while the loop is not running).
   CraneState trueState() const override { return crane_.state(); }
+  /// The simulated crane itself (its configuration now), while the loop is not running.
+  const SimulatedCrane& crane() const { return crane_; }
   void setPayloadMassScale(double scale) override { crane_.setPayloadMassScale(scale); }
   void setFriction(bool on) override { crane_.setFriction(on); }
+  void restoreConfiguredPlant() override { crane_.restoreConfiguredPlant(); }
 
   /// ControllerStateIntegration, with ideal sensing only: z is integrated with the plant.
   bool integratesControllerState() const override { return config_.ideal_sensing; }

@@ -234,6 +234,10 @@ def test_refusals(a, work):
     rc, _, err = run(a.cranelab, ["simulate", "--experiment", protocol, "--plant", "lagrange"])
     check("simulate's crane options are refused with --experiment", rc == 2 and
           "--plant cannot be used with --experiment" in err, err.strip())
+    for flag in (["--backend", "serial:/dev/ttyS0"], ["--priority", "50"], ["--record", "x.csv"]):
+        rc, _, err = run(a.cranelab, ["simulate", "--experiment", protocol] + flag)
+        check("simulate --experiment refuses %s (a free-running loop never drives a crane)" % flag[0],
+              rc == 2 and "%s cannot be used with --experiment" % flag[0] in err, err.strip())
     rc, _, err = run(a.cranelab, ["simulate", "--experiment", protocol, "--out", "/nonexistent-dir/x.csv"])
     check("an unwritable --out is refused before the run", rc == 2 and "cannot write" in err and
           not os.path.exists("/nonexistent-dir"), err.strip())

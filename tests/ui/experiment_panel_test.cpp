@@ -191,7 +191,11 @@ TEST(ExperimentPanel, AbortIsAnEmergencyStopAndTheExperimentEndsAborted) {
   QTest::mouseClick(b.panel().abortButton(), Qt::LeftButton);
   EXPECT_TRUE(waitFor([&] { return b.session.status().state == LoopState::kEstopped; }, 1000))
       << "latched until Reset";
-  EXPECT_TRUE(waitFor([&] { return b.panel().stepLabel()->text() == "Did not complete"; }, 1000));
+  EXPECT_TRUE(waitFor(
+      [&] { return b.panel().stepLabel()->text() == "Did not complete: stopped in step 2 of 2"; },
+      1000))
+      << b.panel().stepLabel()->text().toStdString();
+  EXPECT_EQ(b.panel().progressBar()->value(), 1) << "the move was done, the wait was not";
   EXPECT_FALSE(b.panel().runButton()->isEnabled()) << "not while the e-stop is latched";
 }
 

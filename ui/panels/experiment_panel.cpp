@@ -59,13 +59,14 @@ void ExperimentPanel::display(const ExperimentProgress& p, bool available, bool 
   name_->setToolTip(QString::fromStdString(p.path));
   bar_->setRange(0, std::max(1, p.steps));
   bar_->setTextVisible(p.loaded);
-  // Steps done: all of them at a successful end, else those before the running one.
-  const int done = p.finished && p.succeeded ? p.steps : std::max(0, p.current);
-  bar_->setValue(std::min(done, std::max(1, p.steps)));
+  bar_->setValue(std::min(p.done, std::max(1, p.steps)));
   if (p.running)
     step_->setText(QString::fromStdString(p.current_text));
   else if (p.finished)
-    step_->setText(p.succeeded ? tr("Completed") : tr("Did not complete"));
+    step_->setText(
+        p.succeeded
+            ? tr("Completed")
+            : tr("Did not complete: stopped in step %1 of %2").arg(p.done + 1).arg(p.steps));
   else
     step_->setText(p.loaded ? tr("Ready") : QString());
   event_->setText(QString::fromStdString(p.last_event));

@@ -15,6 +15,8 @@ struct ExperimentProgress {
   bool finished = false;     ///< the last run of it ended
   bool succeeded = false;    ///< ... and every step was done
   int current = -1;          ///< the step running now (0-based, unrolled), -1 if none
+  int done = 0;              ///< steps done: all at a successful end, else those before the
+                             ///< running (or, after an abort, the last started) one
   std::string current_text;  ///< "step 3 (file step 2): settle", empty if none
   std::string last_event;    ///< the newest event as the run prints it
 };

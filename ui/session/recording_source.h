@@ -14,10 +14,11 @@ struct ReplayRun {
   std::string path;
   std::string title;    ///< "run-20261216-032106-simulator.csv"
   std::string summary;  ///< one line: controller, backend, start, duration, experiment
-  /// Every row as a sample (q, qd, force, duty, reference, diagnostics; fresh and fault
-  /// where the file has them), in file order.
+  /// Every row as a sample (q, qd, force, duty, reference, diagnostics; fresh, fault and
+  /// controller where the file has them; the state inferred: a latched fault, else running
+  /// while a duty is applied, else idle), in file order.
   std::vector<TelemetrySample> samples;
-  /// The side file's events that are marks and step ends of an experiment: (t, text).
+  /// The side file's step ends of an experiment: (t, text); not shown yet.
   std::vector<std::pair<double, std::string>> marks;
   std::vector<std::string> warnings;  ///< what was read but looked wrong
 };
