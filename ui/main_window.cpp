@@ -203,6 +203,8 @@ void MainWindow::buildMenus() {
   open_recording_ = file->addAction(tr("Open recording…"), QKeySequence::Open, this,
                                     &MainWindow::chooseRecording);
   open_recording_->setEnabled(false);  // until setRecordingSource()
+  overlay_recording_ = file->addAction(tr("Overlay recording…"), this, &MainWindow::chooseOverlay);
+  overlay_recording_->setEnabled(false);  // while replaying
   file->addAction(tr("Open recordings folder"), this, &MainWindow::openRecordingFolder);
   file->addAction(tr("Recording folder…"), this, &MainWindow::chooseRecordingFolder);
   record_runs_ = file->addAction(tr("Record runs"));
@@ -604,12 +606,52 @@ bool MainWindow::openRecording(const QString& path) {
   replay_bar_->setRun(QString::fromStdString(replay_->title),
                       QString::fromStdString(replay_->summary), t0, t1);
   replay_bar_->show();
+  plots_->clearOverlays();
+  overlay_names_.clear();
+  overlay_recording_->setEnabled(true);
   QString note = QString::fromStdString(replay_->summary);
   if (!replay_->warnings.empty())
     note += tr("; %1").arg(QString::fromStdString(replay_->warnings.front()));
   statusBar()->showMessage(tr("Replaying %1 (the live loop is disconnected): %2")
                                .arg(QString::fromStdString(replay_->title), note),
                            15000);
+  return true;
+}
+
+void MainWindow::chooseOverlay() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Overlay recording"),
+                                                    QString::fromStdString(link_.recordingFolder()),
+                                                    tr("Recordings (*.csv);;All files (*)"));
+  if (!path.isEmpty()) overlayRecording(path);
+}
+
+bool MainWindow::overlayRecording(const QString& path) {
+  const auto refuse = [this](const QString& why) {
+    statusBar()->showMessage(tr("Recording not overlaid: %1").arg(why), 10000);
+    return false;
+  };
+  if (!replay_) return refuse(tr("open a recording first (File → Open recording…)"));
+  if (plots_->overlayCount() >= LivePlotPanel::kMaxOverlays)
+    return refuse(tr("%1 runs are shown already").arg(LivePlotPanel::kMaxOverlays + 1));
+  ReplayRun other;
+  std::string error;
+  if (!recordings_->open(path.toStdString(), &other, &error))
+    return refuse(QString::fromStdString(error));
+  const bool by_experiment = replay_->aligned_at_experiment && other.aligned_at_experiment;
+  const double shift = by_experiment ? replay_->align_t_s - other.align_t_s
+                                     : replay_->samples.front().t_s - other.samples.front().t_s;
+  const QString name = QString::fromStdString(other.title);
+  plots_->addOverlay(name, other.samples, shift);
+  overlay_names_ << name;
+  QList<QColor> colours;
+  for (int k = 0; k < overlay_names_.size(); ++k) colours << LivePlotPanel::overlayColor(k);
+  replay_bar_->setOverlays(overlay_names_, colours);
+  statusBar()->showMessage(
+      tr("Overlaid %1, aligned at %2 (shifted %3 s): %4")
+          .arg(name, by_experiment ? tr("the experiments' start") : tr("the first rows"))
+          .arg(shift, 0, 'f', 3)
+          .arg(QString::fromStdString(other.summary)),
+      15000);
   return true;
 }
 
@@ -630,6 +672,9 @@ void MainWindow::endReplay() {
   replay_bar_->setPlaying(false);
   replay_bar_->hide();
   replay_.reset();
+  plots_->clearOverlays();
+  overlay_names_.clear();
+  overlay_recording_->setEnabled(false);
   plots_->hideCursor();
   plots_->clear();
   plots_->setWindowSeconds(live_window_s_);

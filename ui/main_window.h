@@ -5,6 +5,7 @@
 // and redraws; a slower timer reads the loop's status.
 #include <QElapsedTimer>
 #include <QMainWindow>
+#include <QStringList>
 #include <memory>
 
 #include "dynamics/plant_model.h"
@@ -105,6 +106,11 @@ class MainWindow : public QMainWindow {
   /// cannot be replayed.
   bool openRecording(const QString& path);
   void chooseRecording();
+  /// While replaying: draws another recording over the replayed one, in its own colour,
+  /// aligned at both experiments' start (else at both first rows). At most
+  /// LivePlotPanel::kMaxOverlays; false with the reason in the status bar.
+  bool overlayRecording(const QString& path);
+  void chooseOverlay();
   void leaveReplay();
   void exportPlots(const QString& path = {});
   void showAbout();
@@ -164,6 +170,8 @@ class MainWindow : public QMainWindow {
   ReplayBar* replay_bar_ = nullptr;
   RecordingSource* recordings_ = nullptr;
   QAction* open_recording_ = nullptr;
+  QAction* overlay_recording_ = nullptr;
+  QStringList overlay_names_;           ///< the overlaid runs 2, 3, ... by file name
   std::unique_ptr<ReplayRun> replay_;   ///< the recording replayed, or none (live)
   QString live_backend_;                ///< what "Back to live" connects to
   double live_window_s_ = 30.0;         ///< the plots' window before the replay

@@ -47,8 +47,8 @@ struct GuiOptions {
   std::string params_path;      ///< --params; empty: the built-in parameter set
   CraneParameters params;       ///< loaded from params_path
   std::string experiment_path;  ///< --experiment: loaded into the Experiment panel
-  double run_experiment_after_s = -1;  ///< press the panel's Run after this long
-  std::string open_recording;          ///< --open: replayed at start
+  double run_experiment_after_s = -1;        ///< press the panel's Run after this long
+  std::vector<std::string> open_recordings;  ///< --open: the first replayed, the rest overlaid
 };
 
 /// Saves the screenshot; false, with a message naming the file, if it cannot be written.
@@ -124,9 +124,12 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
             [&](const std::string& f, const std::string& v) {
               o.run_experiment_after_s = cli::parseNumber(f, v, 0, 86400, "seconds in [0, 86400]");
             });
-  ap.option(
-      "--open", "FILE.csv", "replay a recording (the live loop is disconnected meanwhile)",
-      [&](const std::string& f, const std::string& v) { o.open_recording = cli::parsePath(f, v); });
+  ap.option("--open", "FILE.csv",
+            "replay a recording (the live loop is disconnected meanwhile); repeated: the "
+            "others overlaid on it (at most 6 runs)",
+            [&](const std::string& f, const std::string& v) {
+              o.open_recordings.push_back(cli::parsePath(f, v));
+            });
   ap.flag("--no-3d", "no 3D view (remote desktops without OpenGL; benchmarks)",
           [&] { o.no_3d = true; });
   ap.flag("--help", "show this help", [&] { throw cli::UsageError{ap.usage()}; });
@@ -148,9 +151,12 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
     throw cli::UsageError{"--experiment: " + e.message};
   }
   // Read once here too: a file that cannot be replayed exits 2 before any window opens.
-  if (ui::ReplayRun run; !o.open_recording.empty()) {
+  if (o.open_recordings.size() > 1 + ui::kMaxOverlayRuns)
+    throw cli::UsageError{"--open: at most 6 recordings (one replayed, five overlaid)"};
+  for (const std::string& path : o.open_recordings) {
+    ui::ReplayRun run;
     std::string error;
-    if (!recording::FileRecordingSource().open(o.open_recording, &run, &error))
+    if (!recording::FileRecordingSource().open(path, &run, &error))
       throw cli::UsageError{"--open: " + error};
   }
   if (o.run_experiment_after_s >= 0 && o.experiment_path.empty())
@@ -207,9 +213,12 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
     QTimer::singleShot(static_cast<int>(o.move_after_s * 1000), &window,
                        [&] { window.tuningPanel()->requestMove(); });
   // After the window connected at start: the replay then disconnects it, as Open would.
-  if (!o.open_recording.empty())
-    QTimer::singleShot(0, &window,
-                       [&] { window.openRecording(QString::fromStdString(o.open_recording)); });
+  if (!o.open_recordings.empty())
+    QTimer::singleShot(0, &window, [&] {
+      if (!window.openRecording(QString::fromStdString(o.open_recordings.front()))) return;
+      for (std::size_t i = 1; i < o.open_recordings.size(); ++i)
+        window.overlayRecording(QString::fromStdString(o.open_recordings[i]));
+    });
   if (o.run_experiment_after_s >= 0)
     QTimer::singleShot(static_cast<int>(o.run_experiment_after_s * 1000), &window,
                        [&] { window.runExperiment(); });

@@ -133,6 +133,13 @@ bool FileRecordingSource::open(const std::string& csv_path, ui::ReplayRun* out,
     for (std::size_t row = 0; row < r.rows; ++row) run.samples.push_back(sampleAt(c, row));
     run.summary = summaryOf(r, run.samples.back().t_s - run.samples.front().t_s);
     run.marks = marksOf(r.metadata);
+    run.align_t_s = run.samples.front().t_s;
+    for (const QJsonValue& v : r.metadata["events"].toArray())
+      if (v.toObject()["event"] == "experiment_start") {
+        run.align_t_s = v.toObject()["t"].toDouble();
+        run.aligned_at_experiment = true;
+        break;
+      }
     run.warnings = r.warnings;
     if (const RecordingColumn* names = r.column("controller"); names != nullptr && names->is_text)
       for (const std::string& name : names->labels)

@@ -8,6 +8,7 @@
 #include <QPushButton>
 #include <QSlider>
 #include <QStatusBar>
+#include <QStringList>
 #include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
@@ -112,6 +113,70 @@ TEST(Replay, TheSliderAndPlayMoveTheClockAtTheChosenSpeed) {
   QTest::qWait(300);
   EXPECT_FALSE(bar.playing()) << "stops at the end";
   EXPECT_DOUBLE_EQ(bar.time(), 3.0);
+}
+
+/// A copy of the recording at `path` with its times shifted by `shift_s` and x offset by
+/// `dx` (another run of the same protocol that started later), with an experiment start.
+QString shiftedCopy(const QTemporaryDir& dir, const QString& path, const char* name, double shift_s,
+                    double dx, double experiment_start_s) {
+  QFile in(path);
+  EXPECT_TRUE(in.open(QIODevice::ReadOnly));
+  const QString out_path = dir.filePath(name);
+  QFile out(out_path);
+  EXPECT_TRUE(out.open(QIODevice::WriteOnly));
+  out.write(in.readLine());  // the header
+  while (!in.atEnd()) {
+    QStringList cells = QString::fromUtf8(in.readLine()).trimmed().split(',');
+    cells[0] = QString::number(cells[0].toDouble() + shift_s, 'f', 6);
+    cells[1] = QString::number(cells[1].toDouble() + dx, 'g', 9);
+    out.write((cells.join(',') + "\n").toUtf8());
+  }
+  QFile side(QString(out_path).replace(".csv", ".json"));
+  EXPECT_TRUE(side.open(QIODevice::WriteOnly));
+  side.write(
+      QString(R"({"events": [{"event": "experiment_start", "t": %1, "kind": "experiment"}]})")
+          .arg(experiment_start_s)
+          .toUtf8());
+  return out_path;
+}
+
+TEST(Replay, OverlaidRunsAreDrawnAlignedAtTheExperimentsStartUpToSixRuns) {
+  QTemporaryDir dir;
+  Bench b(dir);
+  const QString first = writeRecording(dir);
+  // The main run's experiment starts at 0.5 s; the other's at 2.5 s, its rows 2 s later.
+  QFile side(dir.filePath("run.json"));
+  ASSERT_TRUE(side.open(QIODevice::WriteOnly));
+  side.write(R"({"events": [{"event": "experiment_start", "t": 0.5, "kind": "experiment"}]})");
+  side.close();
+  const QString later = shiftedCopy(dir, first, "later.csv", 2.0, 0.02, 2.5);
+  EXPECT_FALSE(b.window.overlayRecording(later)) << "only over a replay";
+  ASSERT_TRUE(b.window.openRecording(first));
+  ASSERT_TRUE(b.window.overlayRecording(later));
+  const QString message = b.window.statusBar()->currentMessage();
+  EXPECT_TRUE(message.contains("the experiments' start")) << message.toStdString();
+  EXPECT_TRUE(message.contains("shifted -2.000 s")) << message.toStdString();
+  LivePlotPanel& plots = *b.window.plots();
+  EXPECT_EQ(plots.overlayCount(), 1);
+  EXPECT_TRUE(b.window.replayBar()->overlaysText().contains("2: later.csv"));
+  plots.refresh();
+  // Aligned, the overlaid x is the main one 2 cm higher over the same times: its top
+  // (0.37 m) widens the axis above the main run's 0.35 m.
+  EXPECT_GE(plots.shownValueRange(0).high, 0.37) << plots.shownValueRange(0).high;
+  // The SVG export draws the overlay, in its colour (orange).
+  const QString svg = dir.filePath("overlay.svg");
+  ASSERT_EQ(plots.exportSvg(svg), "");
+  QFile svg_file(svg);
+  ASSERT_TRUE(svg_file.open(QIODevice::ReadOnly));
+  EXPECT_TRUE(svg_file.readAll().contains(LivePlotPanel::overlayColor(0).name().toUtf8()));
+  for (int k = 1; k < LivePlotPanel::kMaxOverlays; ++k)
+    ASSERT_TRUE(b.window.overlayRecording(later));
+  EXPECT_EQ(plots.overlayCount(), 5);
+  EXPECT_FALSE(b.window.overlayRecording(later)) << "six runs at most";
+  EXPECT_TRUE(b.window.statusBar()->currentMessage().contains("6 runs are shown already"));
+  b.window.grab().save(QString(CRANELAB_TEST_OUTPUT_DIR) + "/replay-overlay-window.png");
+  b.window.leaveReplay();
+  EXPECT_EQ(plots.overlayCount(), 0);
 }
 
 TEST(Replay, BackToLiveConnectsAgain) {

@@ -21,8 +21,10 @@ ReplayBar::ReplayBar(QWidget* parent) : QWidget(parent) {
   row->setContentsMargins(6, 2, 6, 2);
   title_ = new QLabel;
   title_->setStyleSheet("font-weight: bold; color: #1a5fb4;");
-  title_->setMaximumWidth(280);  // a long file name must not widen the window
-  title_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  title_->setMaximumWidth(280);  // a long file name must not widen the window (elided)
+  overlays_ = new QLabel;
+  overlays_->setTextFormat(Qt::RichText);
+  overlays_->setMaximumWidth(360);
   play_ = new QPushButton(tr("▶ Play"));
   play_->setCheckable(true);
   slider_ = new QSlider(Qt::Horizontal);
@@ -37,6 +39,7 @@ ReplayBar::ReplayBar(QWidget* parent) : QWidget(parent) {
   live_ = new QPushButton(tr("Back to live"));
   live_->setToolTip(tr("Leave the replay and connect to the crane again"));
   row->addWidget(title_);
+  row->addWidget(overlays_);
   row->addWidget(play_);
   row->addWidget(slider_, 1);
   row->addWidget(clock_);
@@ -53,9 +56,9 @@ ReplayBar::ReplayBar(QWidget* parent) : QWidget(parent) {
 
 void ReplayBar::setRun(const QString& title, const QString& summary, double t0_s, double t1_s) {
   setPlaying(false);
-  const QString text = tr("Replaying %1").arg(title);
+  const QString text = tr("Replaying 1: %1").arg(title);
   title_->setText(title_->fontMetrics().elidedText(text, Qt::ElideMiddle, 280));
-  title_->setMinimumWidth(std::min(280, title_->fontMetrics().horizontalAdvance(text)));
+  setOverlays({}, {});
   title_->setToolTip(summary);
   setToolTip(summary);
   t0_s_ = t0_s;
@@ -91,6 +94,22 @@ void ReplayBar::setPlaying(bool on) {
   } else {
     timer_->stop();
   }
+}
+
+void ReplayBar::setOverlays(const QStringList& names, const QList<QColor>& colours) {
+  QStringList parts;
+  for (int i = 0; i < names.size(); ++i)
+    parts << QString("<span style='color:%1'>■ %2: %3</span>")
+                 .arg(colours.value(i).name())
+                 .arg(i + 2)
+                 .arg(names[i].toHtmlEscaped());
+  overlays_->setText(parts.join(" "));
+  overlays_->setToolTip(names.join("\n"));
+  overlays_->setVisible(!names.isEmpty());
+}
+
+QString ReplayBar::overlaysText() const {
+  return overlays_->text();
 }
 
 double ReplayBar::speed() const {

@@ -3,7 +3,10 @@
 // slider over it, play/pause, the speed (0.25x to 4x) and the way back to the live loop.
 // It only keeps the replay's clock; the main window moves the plots' cursor and the 3D
 // crane to timeChanged()'s time.
+#include <QColor>
 #include <QElapsedTimer>
+#include <QList>
+#include <QStringList>
 #include <QWidget>
 
 class QComboBox;
@@ -25,6 +28,9 @@ class ReplayBar : public QWidget {
   void setTime(double t_s);
   bool playing() const;
   void setPlaying(bool on);
+  /// The runs overlaid (run 2, 3, ...), each named in its colour after the replayed one.
+  void setOverlays(const QStringList& names, const QList<QColor>& colours);
+  QString overlaysText() const;
   double speed() const;
   void setSpeed(double factor);  ///< one of 0.25, 0.5, 1, 2, 4
 
@@ -42,6 +48,7 @@ class ReplayBar : public QWidget {
   void showTime();
   static constexpr int kSliderSteps = 10000;
   QLabel* title_;
+  QLabel* overlays_;
   QSlider* slider_;
   QLabel* clock_;
   QPushButton* play_;

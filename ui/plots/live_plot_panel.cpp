@@ -98,6 +98,19 @@ LivePlotPanel::LivePlotPanel(QWidget* parent) : QWidget(parent), state_(4), show
       plot->addSeries(QString::fromUtf8(s.name), s.color, s.dashed);
       ps.series.push_back({QString::fromUtf8(s.name), QString::fromUtf8(s.unit), s.channel});
     }
+    // The overlays' series after the main ones, hidden until a run is overlaid.
+    std::vector<std::array<int, kMaxOverlays>> overlay_ids;
+    for (const Series& s : spec.series) {
+      std::array<int, kMaxOverlays> k{};
+      k.fill(-1);
+      if (!s.dashed)
+        for (int i = 0; i < kMaxOverlays; ++i) {
+          k[i] = plot->addSeries(QString::fromUtf8(s.name), overlayColor(i), false);
+          plot->setSeriesVisible(k[i], false);
+        }
+      overlay_ids.push_back(k);
+    }
+    overlay_series_.push_back(std::move(overlay_ids));
     layout->addWidget(plot->widget(), 1);
     drawn_.emplace_back(ps.series.size());
     specs_.push_back(std::move(ps));
@@ -342,6 +355,8 @@ ValueRange LivePlotPanel::drawPlot(int p, const std::vector<LevelSpan>& plan,
       hi = std::max(hi, pt.y());
     }
   }
+  std::vector<QVector<QPointF>> overlay_points;
+  drawOverlays(p, time, columns, &lo, &hi, &overlay_points);
   ValueRange range = state_.heldValues(p);
   if (state_.fits(p)) {
     const NiceRange nice = niceAutoRange(lo, hi, spec.min_span, valueIntervals(plot));
@@ -359,7 +374,72 @@ ValueRange LivePlotPanel::drawPlot(int p, const std::vector<LevelSpan>& plan,
                                        [](const QPointF& q) { return !std::isnan(q.y()); }));
     plot.setSeriesData(s, drawn_[p][s]);
   }
+  // Overlay points in the order drawOverlays() made them: overlay by overlay, series by series.
+  std::size_t next = 0;
+  for (int k = 0; k < overlayCount(); ++k)
+    for (int s = 0; s < series_count; ++s)
+      if (const int id = overlay_series_[p][s][k]; id >= 0)
+        plot.setSeriesData(id, simplifyForPixels(overlay_points[next++], scale));
   return range;
+}
+
+void LivePlotPanel::drawOverlays(int p, const TimeInterval& time, int columns, double* lo,
+                                 double* hi, std::vector<QVector<QPointF>>* points) {
+  const PlotSpec& spec = specs_[p];
+  for (int k = 0; k < overlayCount(); ++k) {
+    const SignalHistory& h = overlays_[k]->history;
+    const std::vector<LevelSpan> plan = h.plan(time.begin, time.end, time.span() / columns);
+    for (std::size_t s = 0; s < spec.series.size(); ++s) {
+      if (overlay_series_[p][s][k] < 0) continue;
+      QVector<QPointF> pts =
+          decimateHistory(h, plan, spec.series[s].channel, time.begin, time.end, columns);
+      for (QPointF& pt : pts) {
+        pt.setY(pt.y() * spec.scale);
+        if (pt.x() < time.begin || pt.x() > time.end || std::isnan(pt.y())) continue;
+        *lo = std::min(*lo, pt.y());
+        *hi = std::max(*hi, pt.y());
+      }
+      points->push_back(std::move(pts));
+    }
+  }
+}
+
+QColor LivePlotPanel::overlayColor(int k) {
+  // Apart from the main run's per-signal colours: orange, teal, magenta, olive, brown.
+  static const QColor kColours[kMaxOverlays] = {QColor(255, 127, 14), QColor(23, 190, 207),
+                                                QColor(227, 119, 194), QColor(188, 189, 34),
+                                                QColor(140, 86, 75)};
+  return kColours[k % kMaxOverlays];
+}
+
+int LivePlotPanel::addOverlay(const QString& name, const std::vector<TelemetrySample>& samples,
+                              double shift_s) {
+  if (overlayCount() >= kMaxOverlays) return -1;
+  auto overlay = std::make_unique<Overlay>();
+  overlay->name = name;  // kept for who asks; the legend uses the number
+  for (const TelemetrySample& s : samples)
+    overlay->history.append(s.t_s + shift_s, channelValues(s), s.fresh);
+  const int k = overlayCount();
+  overlays_.push_back(std::move(overlay));
+  for (int p = 0; p < plotCount(); ++p)
+    for (std::size_t s = 0; s < specs_[p].series.size(); ++s)
+      if (const int id = overlay_series_[p][s][k]; id >= 0) {
+        // Short, for the legend's narrow column: the signal and the run's number (the main
+        // run is 1); the replay bar names the runs by number.
+        plots_[p]->setSeriesName(id, specs_[p].series[s].name + " " + QString::number(k + 2));
+        plots_[p]->setSeriesVisible(id, true);
+      }
+  viewChanged();
+  return k;
+}
+
+void LivePlotPanel::clearOverlays() {
+  for (int p = 0; p < plotCount(); ++p)
+    for (const auto& ids : overlay_series_[p])
+      for (const int id : ids)
+        if (id >= 0) plots_[p]->setSeriesVisible(id, false);
+  overlays_.clear();
+  viewChanged();
 }
 
 void LivePlotPanel::showCursorAt(double t) {

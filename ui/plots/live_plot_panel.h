@@ -5,6 +5,7 @@
 // redraws at frame rate from a timer, never per sample, reading per pixel column only
 // what the screen can show. Zoom, pan, pause, the cursor readout and the exports are
 // described in docs/gui.md section 4.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -76,6 +77,17 @@ class LivePlotPanel : public QWidget {
   void showCursorAt(double t);
   /// Holds the time axis on [begin, end] s (a replay shows its whole recording).
   void showTimeRange(double begin_s, double end_s);
+
+  /// Overlays (a replay's comparison, docs/gui.md 12.1): another run's measured signals (x,
+  /// θ, α, β and the inputs; not its reference), each run in its own colour, its times
+  /// shifted by `shift_s`. At most kMaxOverlays; returns the overlay's index, or -1 when
+  /// that many are shown already.
+  static constexpr int kMaxOverlays = 5;  // = kMaxOverlayRuns (session/recording_source.h)
+  int addOverlay(const QString& name, const std::vector<TelemetrySample>& samples, double shift_s);
+  void clearOverlays();
+  int overlayCount() const { return static_cast<int>(overlays_.size()); }
+  /// The colour of overlay k (its lines and legend entries).
+  static QColor overlayColor(int k);
   void hideCursor();
 
  public slots:
@@ -108,6 +120,16 @@ class LivePlotPanel : public QWidget {
   void exportInteractively(int kind);
 
   SignalHistory history_;
+  struct Overlay {
+    QString name;
+    SignalHistory history;
+  };
+  std::vector<std::unique_ptr<Overlay>> overlays_;
+  /// Per plot, per main series (-1 for a reference), the TimePlot series of each overlay.
+  std::vector<std::vector<std::array<int, kMaxOverlays>>> overlay_series_;
+  /// Draws the overlays of plot p; widens [lo, hi] to their values in the shown range.
+  void drawOverlays(int p, const TimeInterval& time, int columns, double* lo, double* hi,
+                    std::vector<QVector<QPointF>>* points);
   PlotViewState state_;
   std::vector<std::unique_ptr<TimePlot>> plots_;
   std::vector<PlotSpec> specs_;

@@ -10,6 +10,9 @@
 
 namespace cranelab::ui {
 
+/// Runs overlaid on a replayed one at most (six runs in all).
+inline constexpr int kMaxOverlayRuns = 5;
+
 struct ReplayRun {
   std::string path;
   std::string title;    ///< "run-20261216-032106-simulator.csv"
@@ -21,6 +24,10 @@ struct ReplayRun {
   /// The side file's step ends of an experiment: (t, text); not shown yet.
   std::vector<std::pair<double, std::string>> marks;
   std::vector<std::string> warnings;  ///< what was read but looked wrong
+  /// Where runs are aligned for an overlay: the experiment's start when the side file has
+  /// one, else the first row's time.
+  double align_t_s = 0.0;
+  bool aligned_at_experiment = false;
 };
 
 class RecordingSource {
