@@ -567,11 +567,14 @@ void MainWindow::setRecordingSource(RecordingSource* source) {
   setAcceptDrops(source != nullptr);
 }
 
+QString MainWindow::askForRecording(const QString& title) {
+  return QFileDialog::getOpenFileName(this, title, QString::fromStdString(link_.recordingFolder()),
+                                      tr("Recordings (*.csv);;All files (*)"));
+}
+
 void MainWindow::chooseRecording() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open recording"),
-                                                    QString::fromStdString(link_.recordingFolder()),
-                                                    tr("Recordings (*.csv);;All files (*)"));
-  if (!path.isEmpty()) openRecording(path);
+  if (const QString path = askForRecording(tr("Open recording")); !path.isEmpty())
+    openRecording(path);
 }
 
 bool MainWindow::openRecording(const QString& path) {
@@ -619,10 +622,8 @@ bool MainWindow::openRecording(const QString& path) {
 }
 
 void MainWindow::chooseOverlay() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Overlay recording"),
-                                                    QString::fromStdString(link_.recordingFolder()),
-                                                    tr("Recordings (*.csv);;All files (*)"));
-  if (!path.isEmpty()) overlayRecording(path);
+  if (const QString path = askForRecording(tr("Overlay recording")); !path.isEmpty())
+    overlayRecording(path);
 }
 
 bool MainWindow::overlayRecording(const QString& path) {

@@ -111,6 +111,8 @@ class MainWindow : public QMainWindow {
   /// LivePlotPanel::kMaxOverlays; false with the reason in the status bar.
   bool overlayRecording(const QString& path);
   void chooseOverlay();
+  /// A recording file from the recordings folder, or empty if none was chosen.
+  QString askForRecording(const QString& title);
   void leaveReplay();
   void exportPlots(const QString& path = {});
   void showAbout();

@@ -1,7 +1,8 @@
 #pragma once
 // Reads a recording (`cranelab run --record`, the GUI) or a `cranelab simulate --out` CSV,
 // and its JSON side file if there is one (RunRecorder::sidePath: FILE.json next to
-// FILE.csv). No GUI code: `cranelab export` uses it, the GUI will open recordings with it.
+// FILE.csv). No GUI code: `cranelab export` uses it, and the GUI's replay through
+// recording/replay_loader.h.
 //
 // The CSV: a header line of column names, then one line per row, cells separated by ','
 // (no quoting: the program never writes a ',' inside a cell). Spaces and tabs around a
