@@ -3,6 +3,8 @@
 #   cranelab_app   cranelab_cli plus the GUI; tests link it to call any of it
 #   cranelab       main(): the headless commands; `cranelab gui` executes cranelab-gui
 #   cranelab-gui   the operator window (installed in libexec: not a command of its own)
+#   cranelab-report  `cranelab report` (libexec too): the paper study's report, whose
+#                  figures need Qt GUI
 # Why two executables: linking Qt Widgets, Charts and OpenSceneGraph into the one that runs
 # `simulate` cost every command ~25 ms of dynamic linking before main() (a fifth of
 # `simulate --duration 300`); exec() keeps the process, its signals and its exit status.
@@ -20,6 +22,7 @@ add_library(cranelab_cli STATIC
   cli/compare_command.cpp
   cli/controller_options.cpp
   cli/export_command.cpp
+  cli/helper_program.cpp
   cli/params_command.cpp
   cli/run_command.cpp
   cli/simulate_command.cpp
@@ -69,3 +72,29 @@ add_executable(cranelab main.cpp gui/gui_launcher.cpp)
 target_link_libraries(cranelab PRIVATE cranelab_cli)
 target_compile_definitions(cranelab PRIVATE CRANELAB_GUI_FROM_BINDIR="${gui_from_bindir}")
 add_dependencies(cranelab cranelab-gui)
+
+# `cranelab report` (cli/report_command.h) executes cranelab-report, found where cranelab-gui
+# is (cli/helper_program.h). Qt GUI draws its PNGs (QImage, QPainter, fonts) and is linked
+# here only: in cranelab it would load with every command (+5 ms of start-up measured on a
+# Qt Core probe with and without Qt GUI). ui/plots/nice_ticks.cpp is compiled in for its
+# axis ticks: cranelab_ui, its library, links Qt Widgets.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Gui)
+set_property(SOURCE cli/helper_program.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             CRANELAB_LIBEXEC_FROM_BINDIR="${gui_from_bindir}")
+add_library(cranelab_report STATIC
+  cli/report_command.cpp
+  report/generated_part.cpp
+  report/plot_scene.cpp
+  report/report_data_json.cpp
+  report/report_html.cpp
+  report/scene_painter.cpp
+  report/study_figures.cpp
+  report/study_tables.cpp
+  report/svg_writer.cpp
+  ${PROJECT_SOURCE_DIR}/ui/plots/nice_ticks.cpp
+)
+target_link_libraries(cranelab_report PUBLIC cranelab_cli Qt6::Gui)
+target_compile_definitions(cranelab_report PRIVATE CRANELAB_VERSION="${PROJECT_VERSION}")
+add_executable(cranelab-report report/report_main.cpp)
+target_link_libraries(cranelab-report PRIVATE cranelab_report)
+add_dependencies(cranelab cranelab-report)

@@ -35,7 +35,11 @@ add_library(cranelab_core STATIC
   trajectory/input_shaper.cpp
   analysis/metrics.cpp
   analysis/comparison.cpp
+  analysis/paper_study.cpp
+  analysis/paper_claims.cpp
+  analysis/study_format.cpp
   analysis/move_metrics_accumulator.cpp
+  analysis/run_events.cpp
   experiment/experiment.cpp
   experiment/experiment_sequencer.cpp
 )

@@ -4,6 +4,7 @@
 #
 #   bin/cranelab, bin/cranelab-emulator
 #   libexec/cranelab/cranelab-gui           (the window; `cranelab gui` executes it)
+#   libexec/cranelab/cranelab-report        (`cranelab report` executes it)
 #   share/cranelab/{params,gains,...}/...   (resources/ but its icons)
 #   share/applications/io.github.cranelab.CraneLab.desktop
 #   share/metainfo/io.github.cranelab.CraneLab.metainfo.xml
@@ -79,7 +80,7 @@ function(cranelab_man_page target summary version)
   set(man_pages ${man_pages} ${page}.gz PARENT_SCOPE)
 endfunction()
 cranelab_man_page(cranelab "operator and lab program for a laboratory tower crane" ""
-                  gui simulate run params compare export)
+                  gui simulate run params compare export report)
 # cranelab-emulator has no --version.
 cranelab_man_page(cranelab-emulator "the crane's side of the CraneLab serial protocol on a pty"
                   ${PROJECT_VERSION})
@@ -89,6 +90,8 @@ add_custom_target(cranelab_packaging_files ALL DEPENDS ${icon_outputs} ${man_pag
 install(TARGETS cranelab cranelab-emulator RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The operator window, executed by `cranelab gui` (app/gui/gui_launcher.h), not a command.
 install(TARGETS cranelab-gui RUNTIME DESTINATION ${CRANELAB_GUI_LIBEXEC_DIR})
+# `cranelab report`'s program (app/cli/helper_program.h), found where cranelab-gui is.
+install(TARGETS cranelab-report RUNTIME DESTINATION ${CRANELAB_GUI_LIBEXEC_DIR})
 foreach(rel IN LISTS CRANELAB_DATA_FILES)
   get_filename_component(subdir ${rel} DIRECTORY)
   install(FILES ${PROJECT_SOURCE_DIR}/resources/${rel}

@@ -23,20 +23,28 @@ add_library(cranelab_ui STATIC
   panels/simulator_panel.cpp
   panels/experiment_panel.cpp
   panels/replay_bar.cpp
+  panels/runs_panel.cpp
+  plots/comparison_export.cpp
   plots/history_decimator.cpp
   plots/history_level.cpp
   plots/line_pieces.cpp
   plots/live_plot_panel.cpp
   plots/min_max_decimator.cpp
   plots/nice_ticks.cpp
+  plots/painted_axes.cpp
+  plots/phase_portrait_plot.cpp
   plots/pixel_simplifier.cpp
   plots/plot_export.cpp
   plots/plot_view_state.cpp
   plots/qt_charts_time_plot.cpp
   plots/shortcut_priority.cpp
   plots/signal_history.cpp
+  plots/sliding_mode_trace.cpp
+  plots/sliding_mode_view.cpp
+  plots/sliding_surface_plot.cpp
   plots/time_plot.h
   session/move_tracker.cpp
+  session/run_comparison.cpp
   session/runtime_link.h
   tuning/gain_knob.cpp
   tuning/parameter_grid.cpp

@@ -35,9 +35,13 @@
 #include "panels/recording_banner.h"
 #include "panels/replay_bar.h"
 #include "panels/run_controls.h"
+#include "panels/runs_panel.h"
 #include "panels/simulator_panel.h"
+#include "plots/comparison_export.h"
 #include "plots/live_plot_panel.h"
+#include "plots/sliding_mode_view.h"
 #include "session/recording_source.h"
+#include "session/run_comparison.h"
 #include "ui_settings.h"
 #include "view3d/crane_view_3d.h"
 
@@ -81,6 +85,8 @@ MainWindow::MainWindow(RuntimeLink& link, PresetIo presets, const MainWindowOpti
   tuning_->setPresetIo(std::move(presets));
   buildCentre();
   buildDocks();
+  buildSlidingModeDock();
+  buildRunsDock();
   buildMenus();
   installShortcuts();
   wireSignals();
@@ -88,6 +94,7 @@ MainWindow::MainWindow(RuntimeLink& link, PresetIo presets, const MainWindowOpti
   fitToScreen();
   if (options_.restore_settings) restoreSettings();
   link_.setParameters(tuning_->appliedParameters());
+  wireSlidingMode();
   connectAtStart();
   checkRecordingFolder();
   if (!settings_problems_.isEmpty())
@@ -217,6 +224,8 @@ void MainWindow::buildMenus() {
   QMenu* panels = view->addMenu(tr("Panels"));
   panels->addAction(crane_dock_->toggleViewAction());
   panels->addAction(tuning_dock_->toggleViewAction());
+  panels->addAction(sliding_dock_->toggleViewAction());
+  panels->addAction(runs_dock_->toggleViewAction());
   view->addAction(tr("Reset 3D view"), QKeySequence(Qt::CTRL | Qt::Key_R), this, [this] {
     if (view3d_) view3d_->resetView();
   });
@@ -224,6 +233,80 @@ void MainWindow::buildMenus() {
   view->addAction(plots_->autoRangeAction());  // Ctrl+A, even from a focused number box
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("About CraneLab"), this, &MainWindow::showAbout);
+}
+
+namespace {
+constexpr int kRunsDockWidth = 520;  // px
+}  // namespace
+
+void MainWindow::buildRunsDock() {
+  runs_panel_ = new RunsPanel;
+  runs_dock_ = dock(tr("Runs"), "runsDock", runs_panel_, this);
+  // A tab over the gains (a replay tunes nothing): shown and raised when a recording is
+  // opened, hidden again when the replay ends.
+  addDockWidget(Qt::RightDockWidgetArea, runs_dock_);
+  tabifyDockWidget(tuning_dock_, runs_dock_);
+  runs_dock_->hide();
+  connect(runs_panel_, &RunsPanel::alignmentChanged, this, &MainWindow::drawOverlays);
+  connect(runs_panel_, &RunsPanel::exportComparisonRequested, this, [this](const QString& path) {
+    if (const QString error = exportComparisonTo(path); !error.isEmpty())
+      warnPlain(this, tr("Export comparison"), error);
+  });
+}
+
+QString MainWindow::exportComparisonTo(const QString& path) {
+  return exportComparison(plots_, runs_panel_->table(), comparedColours(), path);
+}
+
+QList<QColor> MainWindow::comparedColours() const {
+  QList<QColor> colours{QColor()};  // the replayed run: the plots' own colours
+  for (std::size_t k = 0; k < overlay_runs_.size(); ++k)
+    colours << LivePlotPanel::overlayColor(static_cast<int>(k));
+  return colours;
+}
+
+void MainWindow::compareRuns() {
+  std::vector<const ReplayRun*> runs;
+  if (replay_) runs.push_back(replay_.get());
+  for (const auto& run : overlay_runs_) runs.push_back(run.get());
+  runs_panel_->setRuns(runs, comparedColours());
+}
+
+void MainWindow::drawOverlays() {
+  plots_->clearOverlays();
+  const ComparisonTable& table = runs_panel_->table();
+  for (std::size_t k = 0; k < overlay_runs_.size(); ++k)
+    plots_->addOverlay(QString::fromStdString(overlay_runs_[k]->title), overlay_runs_[k]->samples,
+                       table.shiftOf(static_cast<int>(k) + 1));
+}
+
+void MainWindow::buildSlidingModeDock() {
+  sliding_ = new SlidingModeView;
+  sliding_dock_ = dock(tr("Sliding mode"), "slidingModeDock", sliding_, this);
+  // Under the 3D view and the plots, with their width for the time plots; hidden until
+  // View → Panels shows it (restoreState() then remembers it like the other docks).
+  addDockWidget(Qt::BottomDockWidgetArea, sliding_dock_);
+  sliding_dock_->hide();
+}
+
+void MainWindow::wireSlidingMode() {
+  // Every controller's values first: a replayed run's controller takes its ε and λ1 from
+  // the panel too. Then the set the runtime has, which a held-back set does not replace.
+  for (ControllerId id = 0; id < static_cast<ControllerId>(controllerRegistry().size()); ++id)
+    sliding_->setControllerSettings(tuning_->settingsFor(id));
+  const RuntimeParameters applied = tuning_->appliedParameters();
+  sliding_->setControllerSettings(applied.controller);
+  sliding_->setCurrentController(applied.controller.controller);
+  const auto follow = [this](const RuntimeParameters& p) {
+    sliding_->setControllerSettings(p.controller);
+    sliding_->setCurrentController(p.controller.controller);
+  };
+  connect(tuning_, &TuningPanel::parametersChanged, this, follow);
+  connect(tuning_, &TuningPanel::moveRequested, this, follow);
+  // Shown during a replay: it kept nothing while hidden, so it gets the slider's window.
+  connect(sliding_, &SlidingModeView::becameVisible, this, [this] {
+    if (replay_) showReplayAt(replay_bar_->time());
+  });
 }
 
 void MainWindow::installShortcuts() {
@@ -450,11 +533,13 @@ void MainWindow::onFrame() {
   link_.drainTelemetry(&drained_);
   if (!drained_.empty()) {
     plots_->appendSamples(drained_);
+    sliding_->appendSamples(drained_);  // returns at once while its dock is hidden
     move_.add(drained_);
     if (view3d_) showPoseIn3d();
   }
   if (drawing_paused_) return;
   plots_->refresh();
+  sliding_->refresh();
   if (view3d_) view3d_->update();
   measureFrameRate();
 }
@@ -611,6 +696,13 @@ bool MainWindow::openRecording(const QString& path) {
   replay_bar_->show();
   plots_->clearOverlays();
   overlay_names_.clear();
+  overlay_runs_.clear();
+  compareRuns();
+  runs_dock_->show();
+  runs_dock_->raise();
+  // Wide enough for the metrics of three runs side by side (the rest scroll sideways).
+  if (runs_dock_->width() < kRunsDockWidth)
+    resizeDocks({runs_dock_}, {kRunsDockWidth}, Qt::Horizontal);
   overlay_recording_->setEnabled(true);
   QString note = QString::fromStdString(replay_->summary);
   if (!replay_->warnings.empty())
@@ -634,24 +726,27 @@ bool MainWindow::overlayRecording(const QString& path) {
   if (!replay_) return refuse(tr("open a recording first (File → Open recording…)"));
   if (plots_->overlayCount() >= LivePlotPanel::kMaxOverlays)
     return refuse(tr("%1 runs are shown already").arg(LivePlotPanel::kMaxOverlays + 1));
-  ReplayRun other;
+  auto other = std::make_unique<ReplayRun>();
   std::string error;
-  if (!recordings_->open(path.toStdString(), &other, &error))
+  if (!recordings_->open(path.toStdString(), other.get(), &error))
     return refuse(QString::fromStdString(error));
-  const bool by_experiment = replay_->aligned_at_experiment && other.aligned_at_experiment;
-  const double shift = by_experiment ? replay_->align_t_s - other.align_t_s
-                                     : replay_->samples.front().t_s - other.samples.front().t_s;
-  const QString name = QString::fromStdString(other.title);
-  plots_->addOverlay(name, other.samples, shift);
+  const QString name = QString::fromStdString(other->title);
+  const QString summary = QString::fromStdString(other->summary);
+  overlay_runs_.push_back(std::move(other));
+  compareRuns();  // lines the new run up at the panel's alignment
+  drawOverlays();
   overlay_names_ << name;
   QList<QColor> colours;
   for (int k = 0; k < overlay_names_.size(); ++k) colours << LivePlotPanel::overlayColor(k);
   replay_bar_->setOverlays(overlay_names_, colours);
+  const ComparisonTable& table = runs_panel_->table();
+  const ComparedRun& added = table.runs.back();
   statusBar()->showMessage(
-      tr("Overlaid %1, aligned at %2 (shifted %3 s): %4")
-          .arg(name, by_experiment ? tr("the experiments' start") : tr("the first rows"))
-          .arg(shift, 0, 'f', 3)
-          .arg(QString::fromStdString(other.summary)),
+      tr("Overlaid %1, aligned at %2%3 (shifted %4 s): %5")
+          .arg(name, QString::fromStdString(table.alignment.describe()),
+               added.has_alignment ? QString() : tr(" (it has none: at its first row)"))
+          .arg(table.shiftOf(static_cast<int>(table.runs.size()) - 1), 0, 'f', 3)
+          .arg(summary),
       15000);
   return true;
 }
@@ -663,6 +758,9 @@ void MainWindow::showReplayAt(double t_s) {
                                    [](const TelemetrySample& s, double t) { return s.t_s < t; });
   const TelemetrySample& s = at == samples.end() ? samples.back() : *at;
   plots_->showCursorAt(s.t_s);
+  // The sliding-mode view: the window up to the sample shown, that sample marked.
+  const auto shown = static_cast<std::size_t>(&s - samples.data()) + 1;
+  sliding_->showWindow({samples.data(), shown});
   if (!view3d_) return;
   view3d_->setCraneState(s.q, s.t_s);
   view3d_->setStale(!s.fresh);  // as live: a held (not measured) row is drawn as such
@@ -675,9 +773,13 @@ void MainWindow::endReplay() {
   replay_.reset();
   plots_->clearOverlays();
   overlay_names_.clear();
+  overlay_runs_.clear();
+  runs_panel_->clear();
+  runs_dock_->hide();
   overlay_recording_->setEnabled(false);
   plots_->hideCursor();
   plots_->clear();
+  sliding_->clear();
   plots_->setWindowSeconds(live_window_s_);
   plots_->autoRange();
 }

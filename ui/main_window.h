@@ -3,10 +3,13 @@
 // connection, run controls with the emergency stop, metrics of the last move, simulator
 // extras. The GUI thread never blocks on the loop: a frame timer drains the telemetry
 // and redraws; a slower timer reads the loop's status.
+#include <QColor>
 #include <QElapsedTimer>
+#include <QList>
 #include <QMainWindow>
 #include <QStringList>
 #include <memory>
+#include <vector>
 
 #include "dynamics/plant_model.h"
 #include "runtime/fault.h"
@@ -29,6 +32,8 @@ class RecordingBanner;
 class MetricsPanel;
 class RunControls;
 class SimulatorPanel;
+class SlidingModeView;
+class RunsPanel;
 class ExperimentPanel;
 class ReplayBar;
 class RecordingSource;
@@ -68,6 +73,15 @@ class MainWindow : public QMainWindow {
   bool replaying() const { return replay_ != nullptr; }
   RunControls* runControls() const { return run_; }
   LivePlotPanel* plots() const { return plots_; }
+  /// The sliding-mode view (docs/gui.md, section 4.1) and its dock (hidden at first).
+  SlidingModeView* slidingModeView() const { return sliding_; }
+  QDockWidget* slidingModeDock() const { return sliding_dock_; }
+  /// The Runs panel of a replay (docs/gui.md, "Comparing runs") and its dock (shown while
+  /// replaying).
+  RunsPanel* runsPanel() const { return runs_panel_; }
+  QDockWidget* runsDock() const { return runs_dock_; }
+  /// The plots with the Runs panel's table as PNG, SVG or PDF (plots/comparison_export.h).
+  QString exportComparisonTo(const QString& path);
   CraneView3D* view3d() const { return view3d_; }
   MetricsPanel* metricsPanel() const { return metrics_; }
   QLabel* faultBanner() const { return fault_banner_; }
@@ -157,6 +171,16 @@ class MainWindow : public QMainWindow {
   /// Back to the live view without connecting (the caller connects, or not).
   void endReplay();
   void showFaultOnce(const LoopStatus& s);
+  /// The sliding-mode dock: built hidden, fed like the plots, ε and λ1 from the tuning panel.
+  void buildSlidingModeDock();
+  void wireSlidingMode();
+  /// The Runs dock: built hidden; its alignment re-lines the overlays.
+  void buildRunsDock();
+  /// The replayed run and the overlays to the Runs panel, in their colours.
+  void compareRuns();
+  QList<QColor> comparedColours() const;
+  /// The overlays on the plots, each shifted to the Runs panel's alignment.
+  void drawOverlays();
   void measureFrameRate();
 
   RuntimeLink& link_;
@@ -185,6 +209,11 @@ class MainWindow : public QMainWindow {
   QDockWidget* crane_dock_ = nullptr;
   QSplitter* centre_split_ = nullptr;
   QDockWidget* tuning_dock_ = nullptr;
+  SlidingModeView* sliding_ = nullptr;
+  QDockWidget* sliding_dock_ = nullptr;
+  RunsPanel* runs_panel_ = nullptr;
+  QDockWidget* runs_dock_ = nullptr;
+  std::vector<std::unique_ptr<ReplayRun>> overlay_runs_;  ///< runs 2, 3, ... as opened
   QAction* record_runs_ = nullptr;
   QStringList settings_problems_;
   bool settings_usable_ = true;  ///< false: the settings file was refused; never saved over

@@ -2,6 +2,7 @@
 
 #include "cli/compare_command.h"
 #include "cli/export_command.h"
+#include "cli/helper_program.h"
 #include "cli/params_command.h"
 #include "cli/run_command.h"
 #include "cli/simulate_command.h"
@@ -22,6 +23,7 @@ void printHelp(std::ostream& out) {
       << "  params     write the built-in crane parameter set as JSON\n"
       << "  compare    the controller comparison of docs/comparison.md\n"
       << "  export     a recording or simulation CSV as a MATLAB file (--to mat)\n"
+      << "  report     the paper's Section 4.1 study: report.html, figures (SVG, PNG), claims\n"
       << "  --version  print the version\n"
       << "With no command, cranelab opens the GUI.\n"
       << "'cranelab COMMAND --help' lists a command's options.\n";
@@ -37,6 +39,7 @@ int dispatch(const std::vector<std::string>& args, std::ostream& out, std::ostre
   if (command == "run") return runRealTime(rest, out, err);
   if (command == "compare") return runCompare(rest, out, err);
   if (command == "export") return runExport(rest, out, err);
+  if (command == "report") return execHelperProgram("cranelab-report", rest, err);  // Qt GUI
   if (command == "--help" || command == "-h" || command == "help") {
     printHelp(out);
     return 0;
@@ -46,7 +49,7 @@ int dispatch(const std::vector<std::string>& args, std::ostream& out, std::ostre
     return 0;
   }
   err << "cranelab: unknown command '" << command
-      << "' (expected gui, simulate, run, params, compare, export, --help or --version)\n";
+      << "' (expected gui, simulate, run, params, compare, export, report, --help or --version)\n";
   return 2;
 }
 

@@ -6,6 +6,9 @@
 #include <memory>
 #include <stdexcept>
 
+#include <QJsonArray>
+#include <QJsonObject>
+
 #include "analysis/metrics.h"
 #include "analysis/move_metrics_accumulator.h"
 #include "cli/argument_parser.h"
@@ -19,6 +22,7 @@
 #include "output/report_json.h"
 #include "output/row_file.h"
 #include "output/trajectory_csv.h"
+#include "recording/run_recorder.h"
 #include "signals/stop_signals.h"
 #include "units.h"
 
@@ -132,19 +136,48 @@ output::SimulationColumns simulationColumns(const SimulationConfig& c) {
   return {controllerInfo(c.controller.controller).diagnostics, moving};
 }
 
-/// Writes the metrics file; empty on success, else the message.
-std::string writeMetrics(const SimulateOptions& opt, const SimulationOutcome& outcome,
-                         const MoveMetrics& metrics, const StabilityReport& stability) {
+#ifndef CRANELAB_VERSION
+#define CRANELAB_VERSION "unknown"
+#endif
+
+/// The CSV's side file (FILE.json), with the keys a recording's has where they apply: what
+/// ran (`parameters`: controller, gains, trajectory, set-point, plant, ...), the software
+/// and `samples` = the CSV's data rows. A replay measures a step against its set-point
+/// from here (a step's CSV has no x_ref columns).
+QJsonObject sideFile(const SimulateOptions& opt, const SimulationOutcome& outcome,
+                     std::uint64_t rows) {
+  return {{"software", "CraneLab"},
+          {"version", CRANELAB_VERSION},
+          {"backend", "offline"},
+          {"recording", "complete"},
+          {"samples", static_cast<double>(rows)},
+          {"parameters", output::scenarioToJson(opt.sim)},
+          {"outcome", output::outcomeToJson(outcome)},
+          {"events", QJsonArray{}}};
+}
+
+QJsonObject metricsFile(const SimulateOptions& opt, const SimulationOutcome& outcome,
+                        const MoveMetrics& metrics, const StabilityReport& stability) {
+  return {{"scenario", output::scenarioToJson(opt.sim)},
+          {"outcome", output::outcomeToJson(outcome)},
+          {"metrics", output::metricsToJson(metrics)},
+          {"stability", output::stabilityToJson(stability)}};
+}
+
+/// Writes `object` atomically; empty on success, else the message.
+std::string writeJson(const std::string& path, const QJsonObject& object) {
   try {
-    config::writeJsonObject(opt.metrics_json,
-                            QJsonObject{{"scenario", output::scenarioToJson(opt.sim)},
-                                        {"outcome", output::outcomeToJson(outcome)},
-                                        {"metrics", output::metricsToJson(metrics)},
-                                        {"stability", output::stabilityToJson(stability)}});
+    config::writeJsonObject(path, object);
   } catch (const config::ConfigError& e) {
     return e.message;
   }
   return {};
+}
+
+/// `a` with the keys of `b` added (a --metrics file that is also --out's side file).
+QJsonObject merged(QJsonObject a, const QJsonObject& b) {
+  for (auto it = b.begin(); it != b.end(); ++it) a.insert(it.key(), it.value());
+  return a;
 }
 }  // namespace
 
@@ -205,7 +238,7 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
     out << simulateUsage();
     return 0;
   }
-  // Both targets are checked before the first step: a run is not computed for nothing.
+  // Every target is checked before the first step: a run is not computed for nothing.
   if (!opt.metrics_json.empty())
     if (const std::string problem = output::RowFile::probe(opt.metrics_json); !problem.empty()) {
       err << "cranelab simulate: --metrics: " << problem << "\n";
@@ -222,6 +255,15 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
     err << "cranelab simulate: --out: " << e.message << "\n";
     return 2;
   }
+  // The side file: its own, or the --metrics file when that takes its name (then one file
+  // holds both, written once).
+  const std::string side = opt.out_csv.empty() ? "" : recording::RunRecorder::sidePath(opt.out_csv);
+  const bool shared_side = !side.empty() && side == opt.metrics_json;
+  if (!side.empty() && !shared_side)
+    if (const std::string problem = output::RowFile::probe(side); !problem.empty()) {
+      err << "cranelab simulate: --out: its side file: " << problem << "\n";
+      return 2;  // ~csv abandons FILE.csv.partial
+    }
   // Streamed: no sample is kept, and a step allocates nothing.
   MoveMetricsAccumulator metrics_so_far(actuated(opt.sim.initial.q), opt.sim.setpoint);
   long samples = 0;
@@ -246,17 +288,27 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
   }
   app::releaseStopSignals();
   bool write_failed = false;
-  if (csv && !csv->close()) {
-    err << "cranelab simulate: --out: " << csv->error() << " (no file written)\n";
-    write_failed = true;
-  }
   const MoveMetrics metrics = metrics_so_far.result();
   const StabilityReport stability =
       analyseControllerStability(sim.nominalModel(), opt.sim.controller, opt.sim.setpoint);
+  const QJsonObject metrics_file = metricsFile(opt, outcome, metrics, stability);
+  if (csv) {
+    if (!csv->close()) {
+      err << "cranelab simulate: --out: " << csv->error() << " (no file written)\n";
+      write_failed = true;
+    } else if (const std::string problem = writeJson(
+                   side, shared_side
+                             ? merged(sideFile(opt, outcome, csv->rowsWritten()), metrics_file)
+                             : sideFile(opt, outcome, csv->rowsWritten()));
+               !problem.empty()) {
+      err << "cranelab simulate: --out: the CSV is written, its side file is not: " << problem
+          << "\n";
+      write_failed = true;
+    }
+  }
   printSummary(out, opt.sim, outcome, metrics, stability);
-  if (!opt.metrics_json.empty())
-    if (const std::string problem = writeMetrics(opt, outcome, metrics, stability);
-        !problem.empty()) {
+  if (!opt.metrics_json.empty() && !shared_side)
+    if (const std::string problem = writeJson(opt.metrics_json, metrics_file); !problem.empty()) {
       err << "cranelab simulate: --metrics: " << problem << "\n";
       write_failed = true;
     }

@@ -50,13 +50,14 @@ const char* const kSlidingSignals[] = {"s_1", "s_2"};
 std::string TrajectoryCsv::header(Columns columns) {
   if (columns == Columns::kSimulation) return header(SimulationColumns{kSlidingSignals, false});
   return std::string(kCommonHeader) +
-         ",diag_1,diag_2,loop_period_us,fault,fresh,controller,x_ref,theta_ref";
+         ",diag_1,diag_2,loop_period_us,fault,fresh,controller,x_ref,theta_ref,x_ref_dot,theta_ref_"
+         "dot";
 }
 
 std::string TrajectoryCsv::header(const SimulationColumns& columns) {
   std::string h = kCommonHeader;
   for (const char* name : columns.diagnostics) h += std::string(",") + name;
-  if (columns.reference) h += ",x_ref,theta_ref";
+  if (columns.reference) h += ",x_ref,theta_ref,x_ref_dot,theta_ref_dot";
   return h;
 }
 
@@ -118,7 +119,10 @@ void TrajectoryCsv::endRow() {
 void TrajectoryCsv::write(const Sample& s) {
   appendCommon(s.t, s.x, s.force, s.duty);
   appendValues(s.diagnostics.data(), std::min(diagnostic_columns_, kMaxDiagnostics));
-  if (reference_columns_) appendValues(s.reference.position.data(), 2);
+  if (reference_columns_) {
+    appendValues(s.reference.position.data(), 2);
+    appendValues(s.reference.velocity.data(), 2);
+  }
   endRow();
 }
 
@@ -126,10 +130,11 @@ void TrajectoryCsv::write(const TelemetrySample& s) {
   appendCommon(s.t_s, CraneState{s.q, s.qd}, s.force, s.duty);
   appendValues(s.diagnostics.data(), 2);
   // The fault column holds a stable code name, so a recording reads without the source.
-  char tail[160];
-  const int n = std::snprintf(tail, sizeof tail, ",%.1f,%s,%d,%s,%.9g,%.9g", s.loop_period_us,
-                              faultColumn(s.fault), s.fresh ? 1 : 0,
-                              controllerInfo(s.controller).name, s.reference[0], s.reference[1]);
+  char tail[192];
+  const int n = std::snprintf(tail, sizeof tail, ",%.1f,%s,%d,%s,%.9g,%.9g,%.9g,%.9g",
+                              s.loop_period_us, faultColumn(s.fault), s.fresh ? 1 : 0,
+                              controllerInfo(s.controller).name, s.reference[0], s.reference[1],
+                              s.reference_velocity[0], s.reference_velocity[1]);
   buffer_.append(tail, static_cast<std::size_t>(std::clamp(n, 0, int(sizeof tail) - 1)));
   endRow();
 }

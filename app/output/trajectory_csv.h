@@ -2,12 +2,13 @@
 // Trajectory CSV files, one row per loop step, SI units and radians:
 //   t,x,theta,alpha,beta,x_dot,theta_dot,alpha_dot,beta_dot,F_x,F_theta,U_x,U_theta
 // then, from `cranelab simulate`, the controller's diagnostic signals by name (SMC and
-// ISMC: s_1,s_2; none for `none`), and x_ref,theta_ref (q_d(t)) when the reference
-// moves (an S-curve or a shaper; a step's reference is the set-point). Recordings of
+// ISMC: s_1,s_2; none for `none`), and x_ref,theta_ref,x_ref_dot,theta_ref_dot (q_d(t) and
+// q_d'(t)) when the reference moves (an S-curve or a shaper; a step's reference is the
+// set-point). Recordings of
 // the real-time loop (GUI and `cranelab run`), where the controller may change during
 // the run, have two diagnostic columns diag_1,diag_2 (what they are for each
 // controller is in the side file) and then loop_period_us,fault,fresh,controller,
-// x_ref,theta_ref (fresh: 1 measured, 0 held after a lost link; see
+// x_ref,theta_ref,x_ref_dot,theta_ref_dot (fresh: 1 measured, 0 held after a lost link; see
 // TelemetrySample::fresh; controller: its name). Row k holds the state at t_k and what is
 // applied over [t_k, t_k+1). Rows are formatted into a buffer and handed to a RowFile in
 // whole lines, so the file holds whole rows only, even when the disk fills up.
@@ -30,7 +31,7 @@ bool faultFromColumn(std::string_view name, FaultCode* out);
 /// The columns of a simulation's file after U_theta.
 struct SimulationColumns {
   std::span<const char* const> diagnostics;  ///< the controller's signal names
-  bool reference = false;                    ///< x_ref,theta_ref
+  bool reference = false;                    ///< x_ref,theta_ref,x_ref_dot,theta_ref_dot
 };
 
 class TrajectoryCsv {

@@ -32,14 +32,39 @@ struct Columns {
   const std::vector<double>* fresh;
   const RecordingColumn* controller;
   const RecordingColumn* fault;
+  /// q_d' per row: the x_ref_dot, theta_ref_dot columns, or (older recordings, which have
+  /// only x_ref) the central difference of x_ref; empty without x_ref.
+  std::array<std::vector<double>, 2> reference_velocity;
+  /// Without x_ref columns: the set-point the side file names (a simulated step's reference
+  /// is its set-point), else NaN.
+  Vec2 setpoint = Vec2::Constant(std::nan(""));
 };
+
+/// The side file's `parameters.xd_m, thetad_rad` (a recording's or a simulation's), or NaN.
+Vec2 setpointOf(const QJsonObject& metadata) {
+  const QJsonObject p = metadata["parameters"].toObject();
+  if (!p["xd_m"].isDouble() || !p["thetad_rad"].isDouble()) return Vec2::Constant(std::nan(""));
+  return {p["xd_m"].toDouble(), p["thetad_rad"].toDouble()};
+}
+
+/// dy/dt per row: central differences inside, one-sided at the ends (0 for a single row).
+std::vector<double> centralDifference(const std::vector<double>& t, const std::vector<double>& y) {
+  const std::size_t n = std::min(t.size(), y.size());
+  std::vector<double> d(n, 0.0);
+  for (std::size_t k = 0; n > 1 && k < n; ++k) {
+    const std::size_t a = k == 0 ? 0 : k - 1, b = k + 1 == n ? k : k + 1;
+    const double dt = t[b] - t[a];
+    d[k] = dt > 0.0 ? (y[b] - y[a]) / dt : 0.0;
+  }
+  return d;
+}
 
 Columns columnsOf(const Recording& r) {
   static const char* const kCommon[] = {"x",     "theta",     "alpha",     "beta",
                                         "x_dot", "theta_dot", "alpha_dot", "beta_dot",
                                         "F_x",   "F_theta",   "U_x",       "U_theta"};
-  Columns c{numbers(r, "t"),  {}, {}, {}, numbers(r, "fresh"), r.column("controller"),
-            r.column("fault")};
+  Columns c{numbers(r, "t"),   {}, {}, {}, numbers(r, "fresh"), r.column("controller"),
+            r.column("fault"), {}};
   for (std::size_t i = 0; i < c.state_force_duty.size(); ++i) {
     c.state_force_duty[i] = numbers(r, kCommon[i]);
     if (c.state_force_duty[i] == nullptr)
@@ -50,6 +75,14 @@ Columns columnsOf(const Recording& r) {
   c.diagnostics = {numbers(r, "diag_1") ? numbers(r, "diag_1") : numbers(r, "s_1"),
                    numbers(r, "diag_2") ? numbers(r, "diag_2") : numbers(r, "s_2")};
   c.reference = {numbers(r, "x_ref"), numbers(r, "theta_ref")};
+  c.setpoint = setpointOf(r.metadata);
+  const char* const kVelocity[] = {"x_ref_dot", "theta_ref_dot"};
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (const auto* v = numbers(r, kVelocity[i]))
+      c.reference_velocity[i] = *v;
+    else if (c.reference[i] != nullptr)
+      c.reference_velocity[i] = centralDifference(*c.t, *c.reference[i]);
+  }
   return c;
 }
 
@@ -65,11 +98,19 @@ TelemetrySample sampleAt(const Columns& c, std::size_t row) {
   for (int i = 0; i < 2; ++i)
     if (c.diagnostics[static_cast<std::size_t>(i)] != nullptr)
       s.diagnostics[i] = (*c.diagnostics[static_cast<std::size_t>(i)])[row];
-  // Without reference columns (a simulation's plain step) the reference is not known per
-  // row: the plots then show no x_d (NaN), rather than an invented one.
+  // Without reference columns (a simulation's plain step) the reference is the set-point the
+  // side file names; without that either it is not known: the plots then show no x_d (NaN),
+  // rather than an invented one.
   for (int i = 0; i < 2; ++i) {
     const auto* ref = c.reference[static_cast<std::size_t>(i)];
-    s.reference[i] = ref != nullptr ? (*ref)[row] : std::nan("");
+    const auto& velocity = c.reference_velocity[static_cast<std::size_t>(i)];
+    if (ref != nullptr) {
+      s.reference[i] = (*ref)[row];
+      s.reference_velocity[i] = row < velocity.size() ? velocity[row] : std::nan("");
+    } else {
+      s.reference[i] = c.setpoint[i];
+      s.reference_velocity[i] = std::isnan(c.setpoint[i]) ? c.setpoint[i] : 0.0;
+    }
   }
   s.setpoint = s.reference;
   s.fresh = c.fresh == nullptr || (*c.fresh)[row] != 0.0;
@@ -103,19 +144,22 @@ std::string summaryOf(const Recording& r, double duration_s) {
   return parts.join(", ").toStdString();
 }
 
-std::vector<std::pair<double, std::string>> marksOf(const QJsonObject& metadata) {
-  std::vector<std::pair<double, std::string>> marks;
+std::vector<RunEvent> eventsOf(const QJsonObject& metadata) {
+  std::vector<RunEvent> events;
   for (const QJsonValue& v : metadata["events"].toArray()) {
     const QJsonObject e = v.toObject();
-    if (e["event"] != "step_end") continue;
-    const QString label = e.contains("label") ? " " + e["label"].toString() : QString();
-    marks.emplace_back(e["t"].toDouble(),
-                       QString("step %1 %2%3 %4")
-                           .arg(e["step"].toInt())
-                           .arg(e["kind"].toString(), label, e["outcome"].toString())
-                           .toStdString());
+    const QString name = e["event"].toString();
+    if (!name.startsWith("experiment_") && !name.startsWith("step_")) continue;
+    RunEvent r;
+    r.t_s = e["t"].toDouble();
+    r.event = name.toStdString();
+    r.step = e["step"].toInt(-1);
+    r.kind = e["kind"].toString().toStdString();
+    r.repetition = e["repetition"].toInt(0);
+    r.label = e["label"].toString().toStdString();
+    events.push_back(std::move(r));
   }
-  return marks;
+  return events;
 }
 
 }  // namespace
@@ -132,14 +176,10 @@ bool FileRecordingSource::open(const std::string& csv_path, ui::ReplayRun* out,
     run.samples.reserve(r.rows);
     for (std::size_t row = 0; row < r.rows; ++row) run.samples.push_back(sampleAt(c, row));
     run.summary = summaryOf(r, run.samples.back().t_s - run.samples.front().t_s);
-    run.marks = marksOf(r.metadata);
-    run.align_t_s = run.samples.front().t_s;
-    for (const QJsonValue& v : r.metadata["events"].toArray())
-      if (v.toObject()["event"] == "experiment_start") {
-        run.align_t_s = v.toObject()["t"].toDouble();
-        run.aligned_at_experiment = true;
-        break;
-      }
+    run.events = eventsOf(r.metadata);
+    const auto experiment_start = alignmentTime(Alignment::experimentStart(), run.events, 0.0);
+    run.aligned_at_experiment = experiment_start.has_value();
+    run.align_t_s = experiment_start.value_or(run.samples.front().t_s);
     run.warnings = r.warnings;
     if (const RecordingColumn* names = r.column("controller"); names != nullptr && names->is_text)
       for (const std::string& name : names->labels)

@@ -13,6 +13,7 @@ add_library(cranelab_runtime STATIC
   loop_status.cpp
   loop_core.cpp
   control_loop.cpp
+  recorded_run_figures.cpp
 )
 target_include_directories(cranelab_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(cranelab_runtime PUBLIC cranelab_core Threads::Threads)

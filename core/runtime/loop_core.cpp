@@ -278,7 +278,9 @@ void LoopCore::finishStep(double t_s, const SafetyVerdict& verdict) {
   sample_.q = estimate_.q;
   sample_.qd = estimate_.qd;
   sample_.setpoint = setpoint_;
-  sample_.reference = reference_.at(t_s).position;
+  const Reference now = reference_.at(t_s);
+  sample_.reference = now.position;
+  sample_.reference_velocity = now.velocity;
   sample_.fault = supervisor_.latched();
   sample_.controller = settings_.controller;
   sample_.state = state();

@@ -1,5 +1,5 @@
 add_executable(cli_tests config_test.cpp recorder_test.cpp number_text_test.cpp
-                         recording_file_test.cpp)
+                         recording_file_test.cpp replay_loader_test.cpp)
 target_link_libraries(cli_tests PRIVATE cranelab_app GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE CRANELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
@@ -13,6 +13,10 @@ set_tests_properties(cli.bad_input_and_exit_codes PROPERTIES LABELS cli)
 add_test(NAME cli.comparison_doc_is_current
          COMMAND $<TARGET_FILE:cranelab> compare --check ${PROJECT_SOURCE_DIR}/docs/comparison.md)
 set_tests_properties(cli.comparison_doc_is_current PROPERTIES LABELS cli)
+# docs/reproduction.md's tables are what `cranelab report` computes today, likewise.
+add_test(NAME cli.reproduction_doc_is_current
+         COMMAND $<TARGET_FILE:cranelab> report --check ${PROJECT_SOURCE_DIR}/docs/reproduction.md)
+set_tests_properties(cli.reproduction_doc_is_current PROPERTIES LABELS cli)
 
 # Experiment files end to end (docs/experiments.md): the runners agree event for event, the
 # shipped examples run, and bad files, simulator-only steps on a serial crane and crane
@@ -26,6 +30,13 @@ foreach(case runners examples refusals)
 endforeach()
 # The real-time run's timing is what it compares: not beside other tests.
 set_tests_properties(cli.experiment_runners PROPERTIES RUN_SERIAL TRUE)
+
+# `cranelab report` with no display: its figures, report.html, its values against `cranelab
+# simulate --metrics`, its refusals and failed writes (docs/reproduction.md, "The report").
+add_test(NAME cli.report
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py
+                 --cranelab $<TARGET_FILE:cranelab> --source ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.report PROPERTIES LABELS cli TIMEOUT 300)
 
 # `cranelab export --to mat` read back with SciPy. Debian's own python3 (/usr/bin), where
 # python3-scipy is installed, not one an environment (pyenv, a venv) puts first in PATH.

@@ -104,10 +104,16 @@ def check_columns(csv, mat_file, text_columns=(), renamed=None):
     return mat
 
 
-# --- 1. a simulation's CSV: no side file, metadata an empty struct ---------------------------
+# --- 1. a simulation's CSV: its side file, then without it (metadata an empty struct) ---------
 sim_csv = path("T.csv")
 status, out, err = run("simulate", "--duration", "2", "--out", sim_csv)
 check(status == 0, f"simulate: exit {status}: {err}")
+status, out, err = run("export", sim_csv, "--to", "mat")
+check(status == 0 and err == "", f"export T.csv with its side file: exit {status}: {err}")
+sim_side = scipy.io.loadmat(path("T.mat"), simplify_cells=True)["metadata"]
+check(sim_side["backend"] == "offline" and sim_side["samples"] == 2001,
+      f"the simulation's side file is not the metadata: {sim_side!r}")
+os.remove(path("T.json"))
 status, out, err = run("export", sim_csv, "--to", "mat")
 check(status == 0 and err == "", f"export T.csv: exit {status}: {err}")
 check(f"wrote '{path('T.mat')}': 15 columns of 2001 rows" in out, f"export T.csv said: {out}")

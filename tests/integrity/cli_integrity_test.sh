@@ -51,7 +51,7 @@ data = open(path, newline='').read()
 assert data.endswith('\n'), 'last row torn (no newline at the end)'
 rows = list(csv.reader(data.splitlines()))
 widths = {len(r) for r in rows}
-assert widths == {21}, f'rows of widths {widths}: a torn row'
+assert widths == {23}, f'rows of widths {widths}: a torn row'
 times = [float(r[0]) for r in rows[1:]]
 assert all(b > a for a, b in zip(times, times[1:])), 'time not increasing: rows lost or mixed'
 gaps = [b - a for a, b in zip(times, times[1:])]

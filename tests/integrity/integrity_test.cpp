@@ -142,7 +142,7 @@ TEST(RunRecorder, ADiskFullDuringARunKeepsWholeRowsAndASideFileThatAgreesWithThe
   std::istringstream lines(data);
   long rows = -1;  // the header
   for (std::string line; std::getline(lines, line); ++rows)
-    ASSERT_EQ(std::count(line.begin(), line.end(), ','), 20) << line;  // 21 columns
+    ASSERT_EQ(std::count(line.begin(), line.end(), ','), 22) << line;  // 23 columns
   const QJsonObject side = config::readJsonObject(recording::RunRecorder::sidePath(csv));
   EXPECT_EQ(side["samples"].toDouble(), rows);
   EXPECT_TRUE(side["write_failed"].toBool());

@@ -13,6 +13,7 @@ add_executable(runtime_tests
   parameter_exchange_test.cpp
   simulator_backend_test.cpp
   loop_commands_test.cpp
+  recorded_run_test.cpp
   loop_faults_test.cpp
   loop_timing_test.cpp
   bumpless_switch_test.cpp

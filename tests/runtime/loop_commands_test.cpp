@@ -114,5 +114,28 @@ TEST(LoopCommands, ResetIsIgnoredWhileRunning) {
   EXPECT_EQ(backend.activations, 1);
 }
 
+TEST(LoopCommands, TheTelemetryCarriesTheReferenceAndItsVelocity) {
+  test::FakeBackend backend;
+  test::Recorder recorder;
+  RuntimeParameters p;
+  p.trajectory.kind = TrajectoryKind::kSCurve;  // a reference that moves (a step's does not)
+  ControlLoop loop(backend, freeRun(1500, &recorder), p);
+  loop.start();
+  ASSERT_TRUE(loop.launch().ok());
+  loop.waitUntilFinished();
+  const auto& s = recorder.samples;
+  ASSERT_EQ(s.size(), 1500u);
+  double fastest = 0.0;
+  for (std::size_t k = 1; k + 1 < s.size(); ++k) {
+    // The velocity is the reference's own: its central difference, to the S-curve's jerk.
+    const Vec2 difference =
+        (s[k + 1].reference - s[k - 1].reference) / (s[k + 1].t_s - s[k - 1].t_s);
+    ASSERT_NEAR(s[k].reference_velocity[0], difference[0], 1e-4) << "step " << k;
+    ASSERT_NEAR(s[k].reference_velocity[1], difference[1], 1e-4) << "step " << k;
+    fastest = std::max(fastest, s[k].reference_velocity.cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(fastest, 0.05) << "the reference moved";
+}
+
 }  // namespace
 }  // namespace cranelab

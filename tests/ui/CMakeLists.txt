@@ -52,10 +52,31 @@ gtest_discover_tests(ui_tuning_test DISCOVERY_TIMEOUT 60
 # Experiment panel (a run to its end, the same events as the offline runner, an abort, a bad
 # file, a refusal) and the replay of a recording. The panel of a running experiment and the
 # replaying window land in this build folder.
-add_executable(ui_experiment_test experiment_panel_test.cpp replay_test.cpp)
+add_executable(ui_experiment_test experiment_panel_test.cpp replay_test.cpp runs_panel_test.cpp)
 target_link_libraries(ui_experiment_test PRIVATE cranelab_app Qt6::Test GTest::gtest)
 target_include_directories(ui_experiment_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(ui_experiment_test PRIVATE CRANELAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
                                                       CRANELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(ui_experiment_test DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS ui RUN_SERIAL TRUE ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+# The sliding-mode view offscreen: its data model, band and line following ε and λ1 (also
+# from the tuning panel in the window), a thin layer's chattering on the core simulation and
+# what the view draws of it, and a replay's window at the slider's time. Its images (ε 2 and
+# ε 0.001, the replaying window) land in this build folder.
+add_executable(ui_sliding_mode_test sliding_mode_view_test.cpp)
+target_link_libraries(ui_sliding_mode_test PRIVATE cranelab_app Qt6::Test GTest::gtest)
+target_include_directories(ui_sliding_mode_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(ui_sliding_mode_test PRIVATE CRANELAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+gtest_discover_tests(ui_sliding_mode_test DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+# The window with the Sliding mode dock shown during a move on the simulator, under Xvfb (real
+# GL): the screenshot sliding-mode-window.png lands in this build folder.
+add_executable(ui_sliding_mode_window_test sliding_mode_window_test.cpp)
+target_link_libraries(ui_sliding_mode_window_test PRIVATE cranelab_app Qt6::Test GTest::gtest)
+target_compile_definitions(ui_sliding_mode_window_test PRIVATE CRANELAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_test(NAME ui.sliding_mode_window_under_xvfb
+         COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:ui_sliding_mode_window_test>)
+set_tests_properties(ui.sliding_mode_window_under_xvfb PROPERTIES LABELS "ui;gl" TIMEOUT 120
+                     RUN_SERIAL TRUE ENVIRONMENT "QT_QPA_PLATFORM=xcb")

@@ -154,7 +154,7 @@ TEST(Replay, OverlaidRunsAreDrawnAlignedAtTheExperimentsStartUpToSixRuns) {
   ASSERT_TRUE(b.window.openRecording(first));
   ASSERT_TRUE(b.window.overlayRecording(later));
   const QString message = b.window.statusBar()->currentMessage();
-  EXPECT_TRUE(message.contains("the experiments' start")) << message.toStdString();
+  EXPECT_TRUE(message.contains("aligned at the experiment's start")) << message.toStdString();
   EXPECT_TRUE(message.contains("shifted -2.000 s")) << message.toStdString();
   LivePlotPanel& plots = *b.window.plots();
   EXPECT_EQ(plots.overlayCount(), 1);

@@ -15,6 +15,7 @@
 #include <QMessageBox>
 #include <QVBoxLayout>
 
+#include "plots/comparison_export.h"
 #include "plots/history_decimator.h"
 #include "plots/nice_ticks.h"
 #include "plots/pixel_simplifier.h"
@@ -503,6 +504,11 @@ QString LivePlotPanel::exportSvg(const QString& path) {
   return exportWidgetSvg(this, path, tr("CraneLab plots"));
 }
 
+QString LivePlotPanel::exportPdf(const QString& path) {
+  refresh();
+  return exportWidgetPdf(this, path, tr("CraneLab plots"));
+}
+
 QString LivePlotPanel::exportVisibleCsv(const QString& path) const {
   return exportHistoryCsv(history_, shown_time_, path);
 }
@@ -513,13 +519,15 @@ void LivePlotPanel::addExportActions(QMenu* menu) {
   connect(png, &QAction::triggered, this, [this] { exportInteractively(0); });
   QAction* svg = menu->addAction(tr("Export plots as SVG…"));
   connect(svg, &QAction::triggered, this, [this] { exportInteractively(1); });
+  QAction* pdf = menu->addAction(tr("Export plots as PDF…"));
+  connect(pdf, &QAction::triggered, this, [this] { exportInteractively(3); });
   QAction* csv = menu->addAction(tr("Export visible window as CSV…"));
   connect(csv, &QAction::triggered, this, [this] { exportInteractively(2); });
 }
 
 void LivePlotPanel::exportInteractively(int kind) {
   static const char* const kTitles[] = {"Export plots as PNG", "Export plots as SVG",
-                                        "Export visible window as CSV"};
+                                        "Export visible window as CSV", "Export plots as PDF"};
   const QString title = tr(kTitles[kind]);
   double scale = 1.0;
   if (kind == 0) {
@@ -534,12 +542,14 @@ void LivePlotPanel::exportInteractively(int kind) {
     scale = choices.indexOf(choice) + 1.0;
   }
   static const char* const kNames[] = {"cranelab-plots.png", "cranelab-plots.svg",
-                                       "cranelab-plots.csv"};
-  static const char* const kFilters[] = {"PNG (*.png)", "SVG (*.svg)", "CSV (*.csv)"};
+                                       "cranelab-plots.csv", "cranelab-plots.pdf"};
+  static const char* const kFilters[] = {"PNG (*.png)", "SVG (*.svg)", "CSV (*.csv)",
+                                         "PDF (*.pdf)"};
   const QString path = QFileDialog::getSaveFileName(this, title, kNames[kind], tr(kFilters[kind]));
   if (path.isEmpty()) return;
   const QString error = kind == 0   ? exportPng(path, scale)
                         : kind == 1 ? exportSvg(path)
+                        : kind == 3 ? exportPdf(path)
                                     : exportVisibleCsv(path);
   if (!error.isEmpty()) QMessageBox::warning(this, title, error);
 }

@@ -54,10 +54,12 @@ class LivePlotPanel : public QWidget {
   QString exportPng(const QString& path, double scale = 1.0);
   /// The panel as a vector drawing: a group of strokes per drawn line piece.
   QString exportSvg(const QString& path);
+  /// The panel as a one-page PDF of its size (vector strokes and text).
+  QString exportPdf(const QString& path);
   /// The samples of the shown time range (plot_export.h: columns and units).
   QString exportVisibleCsv(const QString& path) const;
-  /// Adds "Export plots as PNG…" (Ctrl+E, asks for the scale), "Export plots as SVG…" and
-  /// "Export visible window as CSV…" to `menu`; failures are shown in a message box.
+  /// Adds "Export plots as PNG…" (Ctrl+E, asks for the scale), "… as SVG…", "… as PDF…"
+  /// and "Export visible window as CSV…" to `menu`; failures are shown in a message box.
   void addExportActions(QMenu* menu);
   /// Checkable "Pause plots" (Ctrl+P) and "Auto-range plots" (Ctrl+A). Ctrl+A works even
   /// while a number box has the focus (it would select the box's text otherwise), in the

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "analysis/run_events.h"
 #include "runtime/telemetry_ring.h"
 
 namespace cranelab::ui {
@@ -21,8 +22,8 @@ struct ReplayRun {
   /// controller where the file has them; the state inferred: a latched fault, else running
   /// while a duty is applied, else idle), in file order.
   std::vector<TelemetrySample> samples;
-  /// The side file's step ends of an experiment: (t, text); not shown yet.
-  std::vector<std::pair<double, std::string>> marks;
+  /// The side file's experiment and step events (start and end), in file order.
+  std::vector<RunEvent> events;
   std::vector<std::string> warnings;  ///< what was read but looked wrong
   /// Where runs are aligned for an overlay: the experiment's start when the side file has
   /// one, else the first row's time.
