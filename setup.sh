@@ -33,6 +33,24 @@ install_packages() {
   as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${PACKAGES[@]}"
 }
 
+# What `./setup.sh test` leaves in the tree: build/, build-asan/, build-tsan/, build-fuzz/ and
+# the package test's Debian root came to 5.5 GB in a fresh clone (du -sh, 2026-12-16), plus
+# ccache's cache (at most 5 GB) and the tests' temporary files. A full disk stops the
+# compiler with "No space left on device" well into the run: say so at the start.
+check_free_space() {  # check_free_space NEED_GB DIR...
+  local need_kb=$(($1 * 1024 * 1024)) dir free_kb
+  shift
+  for dir in "$@"; do
+    free_kb=$(df -Pk "$dir" 2>/dev/null | awk 'NR == 2 {print $4}')
+    [ -n "$free_kb" ] || continue
+    if [ "$free_kb" -lt "$need_kb" ]; then
+      echo "setup: warning: only $((free_kb / 1024)) MB free on the file system of $dir;" \
+           "the test run needs about $(($need_kb / 1024 / 1024)) GB there. Free space first, or the" \
+           "build will fail with 'No space left on device'." >&2
+    fi
+  done
+}
+
 build() {  # build DIR [cmake options...]
   local dir=$1
   shift
@@ -51,6 +69,7 @@ case "${1:-}" in
     exec ./build/app/cranelab "$@"
     ;;
   test)
+    check_free_space 8 . "${TMPDIR:-/tmp}"
     install_packages
     build build
     ctest --test-dir build --output-on-failure -j "$JOBS"
