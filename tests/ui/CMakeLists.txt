@@ -80,3 +80,11 @@ add_test(NAME ui.sliding_mode_window_under_xvfb
          COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:ui_sliding_mode_window_test>)
 set_tests_properties(ui.sliding_mode_window_under_xvfb PROPERTIES LABELS "ui;gl" TIMEOUT 120
                      RUN_SERIAL TRUE ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
+# Replay and overlay in the real window under Xvfb (GL): the screenshot
+# replay-overlay-xvfb.png lands in this build folder.
+add_test(NAME ui.replay_overlay_under_xvfb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/replay_xvfb_test.sh $<TARGET_FILE:cranelab>
+                 ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(ui.replay_overlay_under_xvfb PROPERTIES LABELS "ui;gl" TIMEOUT 240
+                     RUN_SERIAL TRUE)
