@@ -33,6 +33,7 @@ add_library(cranelab_cli STATIC
   config/parameters_json.cpp
   config/resource_paths.cpp
   output/atomic_file.cpp
+  output/generated_part.cpp
   output/report_json.cpp
   output/experiment_events_json.cpp
   output/row_file.cpp
@@ -83,7 +84,6 @@ set_property(SOURCE cli/helper_program.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              CRANELAB_LIBEXEC_FROM_BINDIR="${gui_from_bindir}")
 add_library(cranelab_report STATIC
   cli/report_command.cpp
-  report/generated_part.cpp
   report/plot_scene.cpp
   report/report_data_json.cpp
   report/report_html.cpp

@@ -4,12 +4,14 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "analysis/comparison.h"
 #include "cli/argument_parser.h"
 #include "cli/number_format.h"
 #include "output/atomic_file.h"
+#include "output/generated_part.h"
 #include "runtime/control_loop.h"
 #include "sim/simulator_backend.h"
 #include "units.h"
@@ -206,15 +208,6 @@ std::string readAll(const std::string& path, bool* ok) {
   return text.str();
 }
 
-/// The document with its generated part replaced; empty when the markers are missing.
-std::string withTables(const std::string& document, const std::string& tables) {
-  const auto begin = document.find(kBegin);
-  const auto end = document.find(kEnd);
-  if (begin == std::string::npos || end == std::string::npos || end < begin) return {};
-  const auto after_begin = begin + std::string(kBegin).size();
-  return document.substr(0, after_begin) + "\n\n" + tables + "\n" + document.substr(end);
-}
-
 }  // namespace
 
 int runCompare(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -247,12 +240,14 @@ int runCompare(const std::vector<std::string>& args, std::ostream& out, std::ost
     err << "cranelab compare: cannot read '" << path << "'\n";
     return 2;
   }
-  const std::string updated = withTables(document, comparisonTables());
-  if (updated.empty()) {
+  const std::optional<std::string> generated =
+      output::withGeneratedPart(document, kBegin, kEnd, comparisonTables());
+  if (!generated) {
     err << "cranelab compare: '" << path << "' has no generated part: expected the lines\n  "
         << kBegin << "\n  " << kEnd << "\n";
     return 2;
   }
+  const std::string& updated = *generated;
   if (!check_path.empty()) {
     if (updated == document) return 0;
     err << "cranelab compare: the tables of '" << path

@@ -14,7 +14,7 @@
 #include "analysis/study_format.h"
 #include "cli/argument_parser.h"
 #include "output/atomic_file.h"
-#include "report/generated_part.h"
+#include "output/generated_part.h"
 #include "report/report_page.h"
 #include "report/scene_painter.h"
 #include "report/study_figures.h"
@@ -145,7 +145,7 @@ int updateTables(const ReportOptions& o, const std::vector<StudyRun>& runs,
     return kBadInput;
   }
   const std::optional<std::string> updated =
-      report::withGeneratedPart(document, kBegin, kEnd, report::reproductionTables(runs, claims));
+      output::withGeneratedPart(document, kBegin, kEnd, report::reproductionTables(runs, claims));
   if (!updated) {
     err << "cranelab report: " << flag << ": '" << path
         << "' has no generated part: expected the lines\n  " << kBegin << "\n  " << kEnd << "\n";

@@ -1,6 +1,6 @@
-#include "report/generated_part.h"
+#include "output/generated_part.h"
 
-namespace cranelab::report {
+namespace cranelab::output {
 
 std::optional<std::string> withGeneratedPart(const std::string& document, const std::string& begin,
                                              const std::string& end, const std::string& content) {
@@ -12,4 +12,4 @@ std::optional<std::string> withGeneratedPart(const std::string& document, const 
   return document.substr(0, after_begin) + "\n\n" + content + "\n" + document.substr(e);
 }
 
-}  // namespace cranelab::report
+}  // namespace cranelab::output
