@@ -289,15 +289,20 @@ void MainWindow::buildSlidingModeDock() {
   sliding_dock_->hide();
 }
 
-void MainWindow::wireSlidingMode() {
-  // Every controller's values first: a replayed run's controller takes its ε and λ1 from
-  // the panel too. Then the set the runtime has, which a held-back set does not replace.
+void MainWindow::feedSlidingModeFromPanel() {
+  // Every controller's values first (a replay whose side file names none takes them),
+  // then the set the runtime has, which a held-back set does not replace.
   for (ControllerId id = 0; id < static_cast<ControllerId>(controllerRegistry().size()); ++id)
     sliding_->setControllerSettings(tuning_->settingsFor(id));
   const RuntimeParameters applied = tuning_->appliedParameters();
   sliding_->setControllerSettings(applied.controller);
   sliding_->setCurrentController(applied.controller.controller);
+}
+
+void MainWindow::wireSlidingMode() {
+  feedSlidingModeFromPanel();
   const auto follow = [this](const RuntimeParameters& p) {
+    if (replay_ && !replay_->settings.empty()) return;  // the recording's values stand
     sliding_->setControllerSettings(p.controller);
     sliding_->setCurrentController(p.controller.controller);
   };
@@ -350,6 +355,18 @@ void MainWindow::wireSignals() {
     move_.notePush();  // the move's metrics stop at the push (section 10 of gui.md)
   });
   connect(simulator_, &SimulatorPanel::optionsChanged, this, &MainWindow::applySimulatorOptions);
+  connect(simulator_, &SimulatorPanel::ghostChanged, this, [this](const GhostSettings& ghost) {
+    SimulatorControls* sim = link_.simulatorControls();
+    std::string error = "not connected to the simulator";
+    if (sim && sim->setGhost(ghost, &error)) return;
+    if (!ghost.enabled) return;          // nothing runs: nothing to say
+    simulator_->setGhostChecked(false);  // shows what runs: no ghost
+    statusBar()->showMessage(
+        tr("Ghost crane not switched on: %1").arg(QString::fromStdString(error)), 8000);
+  });
+  connect(simulator_, &SimulatorPanel::ghostGainsRequested, this, [this](ControllerId id) {
+    simulator_->setGhostGains(tuning_->settingsFor(id), tr("gains copied from the panel"));
+  });
   connect(experiment_, &ExperimentPanel::openRequested, this, &MainWindow::openExperiment);
   connect(replay_bar_, &ReplayBar::timeChanged, this, &MainWindow::showReplayAt);
   connect(replay_bar_, &ReplayBar::liveRequested, this, &MainWindow::leaveReplay);
@@ -422,6 +439,8 @@ void MainWindow::connectTo(const QString& backend_uri) {
         tr("Simulator options not applied: %1").arg(QString::fromStdString(error)), 8000);
   }
   if (sim) simulator_applied_ = sim->options();
+  if (sim && !(sim->ghost() == simulator_->ghost()) && !sim->setGhost(simulator_->ghost(), &error))
+    simulator_->setGhostChecked(false);
   // Anything but a simulation is a real crane: a red set is held back before it can reach
   // it. Set before the parameters below; the drives are off until Move.
   tuning_->setOnRealHardware(connected && !sim);
@@ -536,6 +555,7 @@ void MainWindow::onFrame() {
     sliding_->appendSamples(drained_);  // returns at once while its dock is hidden
     move_.add(drained_);
     if (view3d_) showPoseIn3d();
+    simulator_->showGhostState(drained_.back().ghost_on, drained_.back().ghost_stopped);
   }
   if (drawing_paused_) return;
   plots_->refresh();
@@ -551,6 +571,11 @@ void MainWindow::showPoseIn3d() {
                                   [](const TelemetrySample& s) { return s.fresh; });
   if (fresh != drained_.rend()) view3d_->setCraneState(fresh->q, fresh->t_s);
   view3d_->setStale(!drained_.back().fresh);
+  // The ghost is simulated (always known): drawn from the newest sample while it is on.
+  if (drained_.back().ghost_on)
+    view3d_->setGhostState(drained_.back().ghost_q);
+  else
+    view3d_->hideGhost();
 }
 
 void MainWindow::resetAverages() {
@@ -758,12 +783,16 @@ void MainWindow::showReplayAt(double t_s) {
                                    [](const TelemetrySample& s, double t) { return s.t_s < t; });
   const TelemetrySample& s = at == samples.end() ? samples.back() : *at;
   plots_->showCursorAt(s.t_s);
-  // The sliding-mode view: the window up to the sample shown, that sample marked.
+  // The sliding-mode view: the window up to the sample shown, that sample marked, with ε and
+  // λ1 as recorded up to then (the side file's parameters and knob steps).
+  for (const auto& [t, settings] : replay_->settings)
+    if (t <= s.t_s) sliding_->setControllerSettings(settings);
   const auto shown = static_cast<std::size_t>(&s - samples.data()) + 1;
   sliding_->showWindow({samples.data(), shown});
   if (!view3d_) return;
   view3d_->setCraneState(s.q, s.t_s);
   view3d_->setStale(!s.fresh);  // as live: a held (not measured) row is drawn as such
+  view3d_->hideGhost();         // a recording has no ghost crane
 }
 
 void MainWindow::endReplay() {
@@ -780,6 +809,7 @@ void MainWindow::endReplay() {
   plots_->hideCursor();
   plots_->clear();
   sliding_->clear();
+  feedSlidingModeFromPanel();  // the recording's gains are gone with it
   plots_->setWindowSeconds(live_window_s_);
   plots_->autoRange();
 }

@@ -174,6 +174,8 @@ class MainWindow : public QMainWindow {
   /// The sliding-mode dock: built hidden, fed like the plots, ε and λ1 from the tuning panel.
   void buildSlidingModeDock();
   void wireSlidingMode();
+  /// The tuning panel's values of every controller and the applied set, to the view.
+  void feedSlidingModeFromPanel();
   /// The Runs dock: built hidden; its alignment re-lines the overlays.
   void buildRunsDock();
   /// The replayed run and the overlays to the Runs panel, in their colours.

@@ -5,10 +5,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include <QJsonArray>
 #include <QStringList>
 
+#include "config/gains_json.h"
+#include "config/json_file.h"
 #include "control/controller_registry.h"
 #include "output/trajectory_csv.h"
 #include "recording/recording_file.h"
@@ -162,6 +165,34 @@ std::vector<RunEvent> eventsOf(const QJsonObject& metadata) {
   return events;
 }
 
+/// A side file's parameter set ({"controller", "gains", ...}) as controller settings; none
+/// when it names no known controller or its gains do not load (then nothing is claimed).
+std::optional<ControllerSettings> settingsOf(const QJsonObject& parameters) {
+  const int id = findController(parameters["controller"].toString().toStdString());
+  if (id < 0 || !parameters["gains"].isObject()) return std::nullopt;
+  try {
+    return config::gainsFileFromJson(parameters["gains"].toObject(), static_cast<ControllerId>(id),
+                                     "side file")
+        .settings;
+  } catch (const config::ConfigError&) {
+    return std::nullopt;
+  }
+}
+
+std::vector<std::pair<double, ControllerSettings>> settingsTimeline(const QJsonObject& metadata,
+                                                                    double first_t_s) {
+  std::vector<std::pair<double, ControllerSettings>> timeline;
+  if (auto s = settingsOf(metadata["parameters"].toObject())) timeline.emplace_back(first_t_s, *s);
+  for (const QJsonValue& v : metadata["events"].toArray()) {
+    const QJsonObject e = v.toObject();
+    if (e["event"] != "parameters") continue;
+    if (auto s = settingsOf(e["detail"].toObject())) timeline.emplace_back(e["t_s"].toDouble(), *s);
+  }
+  std::stable_sort(timeline.begin(), timeline.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  return timeline;
+}
+
 }  // namespace
 
 bool FileRecordingSource::open(const std::string& csv_path, ui::ReplayRun* out,
@@ -177,6 +208,7 @@ bool FileRecordingSource::open(const std::string& csv_path, ui::ReplayRun* out,
     for (std::size_t row = 0; row < r.rows; ++row) run.samples.push_back(sampleAt(c, row));
     run.summary = summaryOf(r, run.samples.back().t_s - run.samples.front().t_s);
     run.events = eventsOf(r.metadata);
+    run.settings = settingsTimeline(r.metadata, run.samples.front().t_s);
     const auto experiment_start = alignmentTime(Alignment::experimentStart(), run.events, 0.0);
     run.aligned_at_experiment = experiment_start.has_value();
     run.align_t_s = experiment_start.value_or(run.samples.front().t_s);

@@ -59,6 +59,10 @@ bool RuntimeSession::launch(std::unique_ptr<HardwareInterface> backend, std::str
   experiment_ = config_.loop.experiment;  // the GUI's runs pick theirs at their start
   loop_ = std::make_unique<ControlLoop>(*backend_, loop_config, parameters_);
   const HwResult r = loop_->launch();
+  // The ghost goes on across the simulator's restarts (new switches, a reset), not onto a
+  // real crane: setGhost() refuses it there.
+  if (r.ok() && ghost_.enabled && simulated_ && !loop_->setGhost(ghost_, nullptr))
+    ghost_ = GhostSettings{};
   if (r.ok()) return true;
   if (error) *error = r.reason.empty() ? "the backend could not be configured" : r.reason;
   loop_.reset();

@@ -131,6 +131,7 @@ class RuntimeSession final : public ui::RuntimeLink {
   std::string folder_;
   RuntimeParameters parameters_;
   ui::SimulatorOptions simulator_options_;
+  GhostSettings ghost_;  ///< the ghost crane the simulator runs (SessionSimulatorControls)
   std::unique_ptr<HardwareInterface> backend_;
   std::string backend_uri_;                 ///< what backend_ was made from
   SimulatedHardware* simulated_ = nullptr;  ///< backend_'s simulation, if it is one

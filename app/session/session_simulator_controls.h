@@ -18,6 +18,8 @@ class SessionSimulatorControls final : public ui::SimulatorControls {
   ui::SimulatorOptions options() const override;
   bool setOptions(const ui::SimulatorOptions& options, std::string* error) override;
   bool resetCrane(std::string* error) override;
+  bool setGhost(const GhostSettings& ghost, std::string* error) override;
+  GhostSettings ghost() const override;
 
  private:
   RuntimeSession& session_;

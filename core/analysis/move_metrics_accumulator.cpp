@@ -1,6 +1,7 @@
 #include "analysis/move_metrics_accumulator.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -8,7 +9,10 @@ namespace cranelab {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// Entries the window ring starts with: 1 s at 1 ms, so the default run never regrows it.
+/// A power of two, and the ring only doubles, so an index wraps with a mask (a division by
+/// the size was the latency of every sample).
 constexpr std::size_t kInitialWindowEntries = 1024;
+static_assert(std::has_single_bit(kInitialWindowEntries));
 }  // namespace
 
 MoveMetricsAccumulator::MoveMetricsAccumulator(const Vec2& start, const Vec2& target,
@@ -54,16 +58,16 @@ void MoveMetricsAccumulator::addToWindow(const WindowEntry& e) {
   // A sample before t - window can never be within the window of a later end: drop it.
   // computeMetrics keeps those with t >= t_end - window, the same test with t_end.
   while (ring_size_ > 0 && !(ring_[ring_head_].t >= e.t - window_s_)) {
-    ring_head_ = (ring_head_ + 1) % ring_.size();
+    ring_head_ = wrap(ring_head_ + 1);
     --ring_size_;
   }
   if (ring_size_ == ring_.size()) {  // the window holds more samples than the ring
     std::vector<WindowEntry> grown(2 * ring_.size());
-    for (std::size_t i = 0; i < ring_size_; ++i) grown[i] = ring_[(ring_head_ + i) % ring_.size()];
+    for (std::size_t i = 0; i < ring_size_; ++i) grown[i] = ring_[wrap(ring_head_ + i)];
     ring_.swap(grown);
     ring_head_ = 0;
   }
-  ring_[(ring_head_ + ring_size_) % ring_.size()] = e;
+  ring_[wrap(ring_head_ + ring_size_)] = e;
   ++ring_size_;
 }
 
@@ -75,8 +79,7 @@ AxisMetrics MoveMetricsAccumulator::axisResult(int a) const {
   m.overshoot_percent = axis.moves ? std::max(0.0, axis.max_progress - 1.0) * 100.0 : kNaN;
   // Summed oldest first, as computeMetrics sums them.
   double err_sum = 0.0;
-  for (std::size_t i = 0; i < ring_size_; ++i)
-    err_sum += ring_[(ring_head_ + i) % ring_.size()].error[a];
+  for (std::size_t i = 0; i < ring_size_; ++i) err_sum += ring_[wrap(ring_head_ + i)].error[a];
   m.steady_state_error = ring_size_ > 0 ? err_sum / static_cast<double>(ring_size_) : kNaN;
   return m;
 }

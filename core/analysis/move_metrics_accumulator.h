@@ -40,6 +40,8 @@ class MoveMetricsAccumulator {
   };
 
   void addToWindow(const WindowEntry& e);
+  /// An index into the ring, modulo its size (a power of two).
+  std::size_t wrap(std::size_t i) const { return i & (ring_.size() - 1); }
   AxisMetrics axisResult(int axis) const;
   double settleTime(const Swing& s) const;
 

@@ -3,6 +3,9 @@
 // q = [x, theta, alpha, beta], u = [F_x, F_theta, 0, 0].
 // A PlantModel gives M, C and G; friction F is separate (friction.h) because the
 // controllers' nominal model never contains it (paper, Section 4.1).
+#include <bit>
+#include <cmath>
+#include <cstdint>
 #include <memory>
 #include <string_view>
 
@@ -18,13 +21,50 @@ enum class ModelKind { kPaper, kLagrange };
 struct SwingTrig {
   double sa, ca, sb, cb;
 };
-SwingTrig swingTrig(const Vec4& q);
 
 /// cos(2 alpha) and cos(2 beta), which the paper's m11 is printed with.
 struct DoubleAngleCos {
   double c2a, c2b;
 };
-DoubleAngleCos doubleAngleCos(const Vec4& q);
+
+namespace detail {
+/// A one-entry memo of a function of the swing angles, per thread, keyed on the angles'
+/// bits (not on ==: sin(-0) is -0, and a NaN must not match itself). One state is evaluated
+/// several times in a step: by the controller's nominal model at the measured state, then
+/// by the plant's stick-slip check (and the free step's first stage) at the same state, so
+/// the memo returns the very values the libm calls would, without making them again.
+/// Inline (with swingTrig, doubleAngleCos): a simulation step asks eight times, and the
+/// call and the copy of a result through memory cost as much as a hit's test.
+template <typename Value, typename Compute>
+[[gnu::always_inline]] inline Value memoised(const Vec4& q, const Compute& compute) {
+  struct Memo {
+    bool valid = false;
+    std::uint64_t alpha = 0, beta = 0;
+    Value value{};
+  };
+  thread_local Memo memo;
+  const auto alpha = std::bit_cast<std::uint64_t>(q[kAlpha]);
+  const auto beta = std::bit_cast<std::uint64_t>(q[kBeta]);
+  if (memo.valid && memo.alpha == alpha && memo.beta == beta) return memo.value;
+  const Value value = compute(q[kAlpha], q[kBeta]);
+  memo = {true, alpha, beta, value};
+  return value;
+}
+}  // namespace detail
+
+inline SwingTrig swingTrig(const Vec4& q) {
+  // GCC turns each sin/cos pair into one sincos call; glibc's sincos gives the same bits as
+  // its sin and cos (checked in tests/core/rigid_body_terms_test.cpp).
+  return detail::memoised<SwingTrig>(q, [](double a, double b) {
+    return SwingTrig{std::sin(a), std::cos(a), std::sin(b), std::cos(b)};
+  });
+}
+
+inline DoubleAngleCos doubleAngleCos(const Vec4& q) {
+  return detail::memoised<DoubleAngleCos>(q, [](double a, double b) {
+    return DoubleAngleCos{std::cos(2.0 * a), std::cos(2.0 * b)};
+  });
+}
 
 /// M(q), C(q, q') and G(q) at one state.
 struct RigidBodyTerms {
@@ -74,7 +114,13 @@ class PlantModel {
   const CraneParameters& parameters() const { return params_; }
 
  protected:
-  Vec4 gravity(const SwingTrig& t) const;
+  Vec4 gravity(const SwingTrig& t) const {
+    const double mgl = params_.payload_mass_kg * params_.gravity_m_per_s2 * params_.cable_length_m;
+    Vec4 g = Vec4::Zero();
+    g[kAlpha] = mgl * t.cb * t.sa;  // Appendix 1, g1
+    g[kBeta] = mgl * t.ca * t.sb;   // Appendix 1, g2
+    return g;
+  }
 
  private:
   CraneParameters params_;

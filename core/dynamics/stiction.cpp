@@ -27,7 +27,11 @@ HeldDynamics heldForwardDynamics(const PlantModel& model, const Vec4& q, const V
     constrained_rhs[i] = 0.0;
   }
   HeldDynamics out;
-  out.qdd = solvePartialPivLu4(constrained, constrained_rhs);
+  // Both held (a crane at rest, most of a long run): the same system, whose unit rows
+  // solveWithActuatedRowsHeld folds away (lu4.h: the same operations on the other entries).
+  out.qdd = stuck.held[0] && stuck.held[1]
+                ? solveWithActuatedRowsHeld(constrained.bottomRows<2>(), constrained_rhs.tail<2>())
+                : solvePartialPivLu4(constrained, constrained_rhs);
   const Vec4 unbalanced = rhs - M * out.qdd;  // what friction must absorb on each row
   for (int i = 0; i < 2; ++i) out.holding_force[i] = stuck.held[i] ? unbalanced[i] : 0.0;
   return out;

@@ -11,6 +11,7 @@ add_library(cranelab_runtime STATIC
   duration_histogram.cpp
   realtime_clock.cpp
   loop_status.cpp
+  ghost_run.cpp
   loop_core.cpp
   control_loop.cpp
   recorded_run_figures.cpp

@@ -27,7 +27,30 @@ std::uint64_t ControlLoop::setParameters(const RuntimeParameters& parameters) {
   RuntimeParameters prepared = parameters;
   // The controller's derived data (e.g. an LQR gain) is computed here, off the loop.
   if (!prepareController(*nominal_, &prepared.controller, prepared.setpoint).empty()) return 0;
+  // A ghost whose controller is prepared for a target (the LQR) follows the new set-point.
+  if (const GhostSettings ghost = core_.ghostSettings(); ghost.enabled)
+    postGhost(ghost, prepared.setpoint);
   return parameters_.write(prepared);
+}
+
+bool ControlLoop::setGhost(const GhostSettings& ghost, std::string* error) {
+  const std::string problem = postGhost(ghost, parameters_.latest().setpoint);
+  if (error != nullptr) *error = problem;
+  return problem.empty();
+}
+
+std::string ControlLoop::postGhost(const GhostSettings& ghost, const Vec2& target) {
+  if (!ghost.enabled && !core_.ghostAvailable()) return {};  // off is off everywhere
+  if (!core_.ghostAvailable())
+    return "the ghost crane runs on the simulator only, not on " + hw_.name();
+  GhostSettings prepared = ghost;
+  if (prepared.enabled)
+    if (std::string problem = prepareController(*nominal_, &prepared.controller, target);
+        !problem.empty())
+      return "ghost " + problem;
+  // Unchanged settings are not posted: each posting restarts the ghost at the main crane.
+  if (!(prepared == core_.ghostSettings())) core_.postGhost(prepared);
+  return {};
 }
 
 HwResult ControlLoop::launch() {

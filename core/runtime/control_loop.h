@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
 
 #include "runtime/duration_histogram.h"
@@ -75,6 +76,15 @@ class ControlLoop {
   /// Returns its version (see LoopStatus::parameter_version), or 0 when the set is
   /// refused by validateRuntimeParameters() or prepareController() (nothing changes then).
   std::uint64_t setParameters(const RuntimeParameters& parameters);
+  /// Any thread: the ghost crane's settings (ghost_run.h) from a coming step, its controller
+  /// prepared here for the newest set-point. False, with the reason, on a backend that is not
+  /// a simulation or for settings its controller refuses (nothing changes then).
+  bool setGhost(const GhostSettings& ghost, std::string* error);
+  GhostSettings ghost() const { return core_.ghostSettings(); }
+  /// Any thread: a push on the simulated payload's swing (and the ghost's) at the next step.
+  void pushPayload(Coord axis, double delta_rad_per_s) {
+    core_.requestSwingImpulse(axis, delta_rad_per_s);
+  }
   /// Any thread: the newest parameter set written.
   RuntimeParameters parameters() const { return parameters_.latest(); }
   /// Any thread: a snapshot of the state, fault and statistics.
@@ -85,6 +95,8 @@ class ControlLoop {
 
  private:
   void post(std::uint32_t command) { commands_.fetch_or(command, std::memory_order_acq_rel); }
+  /// Prepares the ghost's controller for `target` and posts it; empty, or why not.
+  std::string postGhost(const GhostSettings& ghost, const Vec2& target);
   void run();
   void afterStep(std::uint64_t step, std::int64_t period_ns, std::uint32_t commands);
   void publishStatus(std::uint64_t step, bool blocking);

@@ -53,6 +53,9 @@ LoopCore::LoopCore(HardwareInterface& hw, const LoopConfig& config,
       single_run_(config.start_at_launch) {
   for (std::size_t i = 0; i < controllerRegistry().size(); ++i)
     controllers_.push_back(makeController(static_cast<ControllerId>(i), *nominal_));
+  if (simulated_ != nullptr)
+    ghost_ =
+        std::make_unique<GhostRun>(simulated_->craneConfig(), *nominal_, config.nominal_params);
   // Off the loop: the initial set may come unprepared (e.g. straight from defaults).
   prepareController(*nominal_, &settings_, setpoint_);
   controller_ = controllers_[static_cast<std::size_t>(settings_.controller)].get();
@@ -67,10 +70,14 @@ void LoopCore::begin(double t_s) {
 
 std::uint32_t LoopCore::step(double t_s, double dt_s, ParameterExchange& parameters,
                              std::atomic<std::uint32_t>& commands) {
+  forwardPushes();
   readSensors(t_s, dt_s);
+  if (ghost_) ghost_->advance(dt_s, supervisor_.limits().swing_limit_rad);
   estimate(dt_s);
   integrate(t_s, dt_s);
   if (parameters.takeLatest()) applyParameters(parameters.current(), t_s);
+  if (ghost_ && ghost_settings_.takeLatest())
+    ghost_->apply(ghost_settings_.current(), simulated_->trueState());
   parameter_version_ = parameters.currentVersion();
   const std::uint32_t bits = commands.exchange(0, std::memory_order_acq_rel);
   handleCommands(bits, t_s);
@@ -84,6 +91,7 @@ std::uint32_t LoopCore::step(double t_s, double dt_s, ParameterExchange& paramet
   writeDuty(t_s, dt_s, verdict.duty);
   finishStep(t_s, verdict);
   handOverIntegration();
+  controlGhost(t_s);
   return bits | (late & kCommandEmergencyStop);
 }
 
@@ -238,6 +246,8 @@ void LoopCore::startDrives(double t_s) {
   drives_active_ = true;
   mode_ = Mode::kRunning;
   ++runs_started_;
+  // Each run starts both cranes alike: the ghost from where the main crane is now.
+  if (ghost_ && ghost_->on()) ghost_->restart(simulated_->trueState());
   reference_ = ReferenceGenerator(reference_.config());
   reference_.plan(t_s, actuated(estimate_.q), setpoint_);
   const Reference r = reference_.at(t_s);
@@ -337,6 +347,7 @@ void LoopCore::restoreSimulatedPlant(const ExperimentSequencer& experiment) {
   // configuration back when the experiment ends, however it ends.
   if (!experiment.finished() || !plant_changed_ || simulated_ == nullptr) return;
   simulated_->restoreConfiguredPlant();
+  if (ghost_) ghost_->crane().restoreConfiguredPlant();
   plant_changed_ = false;
 }
 
@@ -352,19 +363,43 @@ double LoopCore::planMove(const Vec2& target, const TrajectoryConfig& trajectory
 }
 
 void LoopCore::pushPayload(Coord axis, double rate_rad_s) {
+  // Both cranes take it at their next advance, in the same step.
   if (simulated_ != nullptr) simulated_->requestSwingImpulse(axis, rate_rad_s);
+  if (ghost_) ghost_->push(axis, rate_rad_s);
 }
 
 void LoopCore::setPayloadMassScale(double scale) {
   if (simulated_ == nullptr) return;
   simulated_->setPayloadMassScale(scale);
+  if (ghost_) ghost_->crane().setPayloadMassScale(scale);
   plant_changed_ = true;
 }
 
 void LoopCore::setFriction(bool on) {
   if (simulated_ == nullptr) return;
   simulated_->setFriction(on);
+  if (ghost_) ghost_->crane().setFriction(on);
   plant_changed_ = true;
+}
+
+void LoopCore::requestSwingImpulse(Coord axis, double delta_rad_per_s) {
+  if (axis == kAlpha) push_alpha_.fetch_add(delta_rad_per_s, std::memory_order_relaxed);
+  if (axis == kBeta) push_beta_.fetch_add(delta_rad_per_s, std::memory_order_relaxed);
+}
+
+void LoopCore::forwardPushes() {
+  // Taken here, before the read, so that the simulator (in its read) and the ghost (in its
+  // advance) apply a push posted from another thread in the same step.
+  if (push_alpha_.load(std::memory_order_relaxed) != 0.0)
+    pushPayload(kAlpha, push_alpha_.exchange(0.0, std::memory_order_relaxed));
+  if (push_beta_.load(std::memory_order_relaxed) != 0.0)
+    pushPayload(kBeta, push_beta_.exchange(0.0, std::memory_order_relaxed));
+}
+
+void LoopCore::controlGhost(double t_s) {
+  if (ghost_ == nullptr) return;
+  ghost_->control(t_s, reference_, controlling(), mode_ == Mode::kStopping ? rampFactor(t_s) : 1.0);
+  ghost_->fill(&sample_);
 }
 
 LoopState LoopCore::state() const {

@@ -2,6 +2,10 @@
 // One step of the control loop, without threads or timing (ControlLoop adds those):
 //   read -> estimate -> integrate -> parameters -> commands -> control
 //        -> emergency stop -> safety -> write
+// and, on a simulator with the ghost crane switched on (ghost_run.h), the ghost's advance
+// right after the read and its control law after the write. Pushes requested from other
+// threads (requestSwingImpulse) are handed to the simulator and the ghost first, so both
+// cranes take them in the same step.
 //
 // Parameters are taken after the estimate so that a controller switch sees the
 // current state (bumpless hand-over), but before any control output of the step.
@@ -39,6 +43,7 @@
 #include "dynamics/actuator.h"
 #include "experiment/experiment_sequencer.h"
 #include "runtime/controller_state_integration.h"
+#include "runtime/ghost_run.h"
 #include "runtime/hardware_interface.h"
 #include "runtime/loop_config.h"
 #include "runtime/loop_status.h"
@@ -68,6 +73,14 @@ class LoopCore final : private ExperimentTarget {
   void setExperiment(ExperimentSequencer* experiment) {
     experiment_.store(experiment, std::memory_order_release);
   }
+  /// Any thread: whether this loop has a ghost crane (only a simulated backend has one).
+  bool ghostAvailable() const { return ghost_ != nullptr; }
+  /// Any thread: the ghost's settings (prepared: ControlLoop::setGhost) from the next step.
+  void postGhost(const GhostSettings& prepared) { ghost_settings_.write(prepared); }
+  GhostSettings ghostSettings() const { return ghost_settings_.latest(); }
+  /// Any thread: a push on the simulated payload's swing (SimulatedHardware), and on the
+  /// ghost's, at the next step. Nothing on a real crane.
+  void requestSwingImpulse(Coord axis, double delta_rad_per_s);
   /// Before the first step: the sensor watchdog starts at loop time t_s.
   void begin(double t_s);
   /// One step at loop time t_s, dt_s after the previous one. Returns the command bits taken.
@@ -116,6 +129,9 @@ class LoopCore final : private ExperimentTarget {
   void pushPayload(Coord axis, double rate_rad_s) override;
   void setPayloadMassScale(double scale) override;
   void setFriction(bool on) override;
+  /// The pushes posted since the last step, to the simulator and the ghost.
+  void forwardPushes();
+  void controlGhost(double t_s);
 
   HardwareInterface& hw_;
   /// The backend integrates z with its plant (ideal-sensing simulator), or nullptr.
@@ -159,6 +175,12 @@ class LoopCore final : private ExperimentTarget {
   CraneState estimate_;             ///< what the controller uses
   TelemetrySample sample_;
   char fault_detail_[LoopStatus::kDetailSize] = {};
+
+  /// The ghost crane: made (allocating) with the loop on a simulated backend, else none.
+  std::unique_ptr<GhostRun> ghost_;
+  RealtimeExchange<GhostSettings> ghost_settings_{GhostSettings{}};
+  std::atomic<double> push_alpha_{0.0};  ///< posted pushes not yet forwarded [rad/s]
+  std::atomic<double> push_beta_{0.0};
 };
 
 }  // namespace cranelab

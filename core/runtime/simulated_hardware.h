@@ -4,6 +4,7 @@
 // HardwareInterface the backend factory returned (nullptr for real hardware), so the
 // code that owns a backend never names a concrete backend class.
 #include "dynamics/types.h"
+#include "sim/simulated_crane.h"
 
 namespace cranelab {
 
@@ -23,6 +24,9 @@ class SimulatedHardware {
   virtual void setFriction(bool on) = 0;
   /// Loop thread: the payload and friction the simulation was configured with, again.
   virtual void restoreConfiguredPlant() = 0;
+  /// The simulated crane's configuration now (payload and friction as last set): what the
+  /// loop's ghost crane (ghost_run.h) is made of. Loop thread, or while it is not running.
+  virtual SimulatedCraneConfig craneConfig() const = 0;
 };
 
 /// The simulation behind a backend, or nullptr if it drives real hardware.

@@ -31,6 +31,12 @@ struct TelemetrySample {
   FaultCode fault = FaultCode::kNone;
   ControllerId controller = 0;  ///< index in controllerRegistry()
   LoopState state = LoopState::kIdle;
+  // The ghost crane (ghost_run.h), on the simulator only; the rest is zero while it is off.
+  bool ghost_on = false;       ///< the ghost is switched on: its fields below are its own
+  bool ghost_stopped = false;  ///< it diverged (or its law failed): stopped, pose held
+  ControllerId ghost_controller = 0;
+  Vec4 ghost_q = Vec4::Zero();      ///< its true positions [m, rad, rad, rad]
+  Vec2 ghost_force = Vec2::Zero();  ///< its controller's demand [F_x N, F_theta N m]
 };
 
 using TelemetryRing = SpscRing<TelemetrySample>;

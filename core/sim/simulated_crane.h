@@ -72,6 +72,12 @@ class SimulatedCrane {
 
   /// Back to config.initial, at rest as configured, drives off, encoders refilled.
   void reset();
+  /// The crane at state x from now on (the ghost crane starts where the loop's crane is),
+  /// encoders refilled there; drives, duty and pending pushes as they are.
+  void setState(const CraneState& x) {
+    state_ = x;
+    sensors_.reset(state_.q);
+  }
   /// Drives on: the held duty acts. Off: the duty is zero and setDuty() is ignored; the
   /// back-EMF braking still acts (see above). Either way the held duty restarts at zero.
   void setDrivesEnabled(bool on);

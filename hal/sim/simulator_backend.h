@@ -63,6 +63,7 @@ class SimulatorBackend final : public HardwareInterface,
   void setPayloadMassScale(double scale) override { crane_.setPayloadMassScale(scale); }
   void setFriction(bool on) override { crane_.setFriction(on); }
   void restoreConfiguredPlant() override { crane_.restoreConfiguredPlant(); }
+  SimulatedCraneConfig craneConfig() const override { return crane_.config(); }
 
   /// ControllerStateIntegration, with ideal sensing only: z is integrated with the plant.
   bool integratesControllerState() const override { return config_.ideal_sensing; }

@@ -21,6 +21,7 @@ add_executable(runtime_tests
   closed_loop_simulator_test.cpp
   controller_switch_test.cpp
   loop_experiment_test.cpp
+  ghost_run_test.cpp
 )
 target_link_libraries(runtime_tests PRIVATE cranelab_hal_sim cranelab_runtime GTest::gtest_main)
 gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS runtime)

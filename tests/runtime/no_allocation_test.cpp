@@ -97,6 +97,58 @@ TEST(NoAllocation, TheLoopThreadAllocatesNothingWhileItRuns) {
   EXPECT_EQ(at_end, at_start);
 }
 
+// The ghost crane (ghost_run.h) allocates its controllers and plant with the loop: switching
+// it on, changing its controller, pushes and a stop and start allocate nothing in the loop.
+TEST(NoAllocation, TheGhostCraneAllocatesNothingWhileItRuns) {
+  if (!CRANELAB_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocation counting is off under sanitizers";
+  SimulatorBackend sim(SimulatorConfig{});
+  test::Recorder recorder(6000);
+  ControlLoop* loop = nullptr;
+  std::uint64_t at_start = 0, at_end = 0;
+  GhostSettings smc{true, defaultControllerSettings(findController("smc"))};
+  GhostSettings lqr{true, defaultControllerSettings(findController("lqr"))};
+  std::atomic<int> post{0};
+  recorder.on_step = [&](const TelemetrySample& s, const RuntimeParameters&) {
+    if (s.step == 100) at_start = t_allocations;
+    if (s.step == 200 || s.step == 1500) {  // another thread posts the ghost; wait for it
+      post.store(s.step == 200 ? 1 : 2);
+      while (post.load() != 0) std::this_thread::yield();
+    }
+    if (s.step == 1000) loop->pushPayload(kAlpha, 0.35);
+    if (s.step == 3000) loop->stop();
+    if (s.step == 4000) loop->start();
+    if (s.step == 5999) at_end = t_allocations;
+  };
+  LoopConfig config;
+  config.timing = LoopTiming::kFreeRun;
+  config.max_steps = 6000;
+  config.observer = &recorder;
+  ControlLoop control_loop(sim, config);
+  loop = &control_loop;
+  std::thread writer([&] {
+    for (int done = 0; done < 2;) {
+      const int which = post.load();
+      if (which == 0) {
+        std::this_thread::yield();
+        continue;
+      }
+      EXPECT_TRUE(control_loop.setGhost(which == 1 ? smc : lqr, nullptr));
+      ++done;
+      post.store(0);
+    }
+  });
+  control_loop.start();
+  ASSERT_TRUE(control_loop.launch().ok());
+  control_loop.waitUntilFinished();
+  writer.join();
+  const auto& s = recorder.samples;
+  ASSERT_EQ(s.size(), 6000u);
+  EXPECT_EQ(s[1000].ghost_controller, findController("smc"));  // the ghost ran ...
+  EXPECT_EQ(s[2500].ghost_controller, findController("lqr"));  // ... switched ...
+  EXPECT_TRUE(s[5000].ghost_on && !s[5000].ghost_stopped);     // ... and runs after a restart
+  EXPECT_EQ(at_end, at_start);
+}
+
 TEST(NoAllocation, TheCounterSeesAllocations) {
   if (!CRANELAB_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocation counting is off under sanitizers";
   const std::uint64_t before = t_allocations;

@@ -88,3 +88,20 @@ add_test(NAME ui.replay_overlay_under_xvfb
                  ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(ui.replay_overlay_under_xvfb PROPERTIES LABELS "ui;gl" TIMEOUT 240
                      RUN_SERIAL TRUE)
+
+# The ghost crane in the window (docs/gui.md 11.2): offscreen, the Simulator panel's switch,
+# the ghost samples and the dashed series; under Xvfb (real GL) also the 3D ghost, and the
+# screenshot ghost-window.png (SMC main, ISMC ghost) lands in this build folder.
+find_package(Qt6 REQUIRED COMPONENTS Charts)
+add_executable(ui_ghost_window_test ghost_window_test.cpp)
+target_link_libraries(ui_ghost_window_test PRIVATE cranelab_app Qt6::Charts Qt6::Test GTest::gtest)
+target_compile_definitions(ui_ghost_window_test PRIVATE CRANELAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_test(NAME ui.ghost_window_offscreen
+         COMMAND $<TARGET_FILE:ui_ghost_window_test> --gtest_filter=GhostWindow.*)
+set_tests_properties(ui.ghost_window_offscreen PROPERTIES LABELS ui TIMEOUT 60 RUN_SERIAL TRUE
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+add_test(NAME ui.ghost_window_under_xvfb
+         COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:ui_ghost_window_test>
+                 --gtest_filter=GhostWindowUnderXvfb.*)
+set_tests_properties(ui.ghost_window_under_xvfb PROPERTIES LABELS "ui;gl" TIMEOUT 120
+                     RUN_SERIAL TRUE ENVIRONMENT "QT_QPA_PLATFORM=xcb")

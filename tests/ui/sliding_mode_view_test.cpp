@@ -13,9 +13,13 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "config/gains_json.h"
 #include "fake_runtime_link.h"
 #include "main_window.h"
 #include "offscreen_window.h"
@@ -378,6 +382,50 @@ TEST(SlidingModeInTheWindow, AReplayShowsTheWindowUpToTheSlidersTime) {
   window.grab().save(QString(CRANELAB_TEST_OUTPUT_DIR) + "/sliding-mode-replay.png");
   window.leaveReplay();
   EXPECT_TRUE(trace.empty());
+}
+
+/// The side file of run.csv: SMC with ε = 0.7 at the start, a knob step to ε = 1.2 at 1.5 s.
+void writeSideFileWithGains(const QTemporaryDir& dir) {
+  ControllerSettings smc = defaultControllerSettings(id("smc"));
+  const auto gains = [&](double epsilon) {
+    QJsonObject g = config::parametersToJson(smc);
+    g["epsilon"] = epsilon;
+    return QJsonObject{{"controller", "smc"}, {"gains", g}};
+  };
+  const QJsonObject side{
+      {"software", "CraneLab"},
+      {"parameters", gains(0.7)},
+      {"events", QJsonArray{QJsonObject{{"t_s", 1.5}, {"event", "parameters"},
+                                        {"detail", gains(1.2)}}}}};
+  QFile f(dir.filePath("run.json"));
+  ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+  f.write(QJsonDocument(side).toJson());
+}
+
+TEST(SlidingModeInTheWindow, AReplayTakesTheGainsItsSideFileRecordedAtEachTime) {
+  QTemporaryDir dir;
+  test::FakeRuntimeLink link;
+  recording::FileRecordingSource recordings;
+  MainWindow window(link, PresetIo{}, test::offscreenWindow());
+  window.setRecordingSource(&recordings);
+  window.show();
+  window.slidingModeDock()->show();
+  const QString csv = writeRecording(dir);
+  writeSideFileWithGains(dir);
+  window.tuningPanel()->selectController(id("smc"));
+  window.tuningPanel()->knob("epsilon")->spinBox()->setValue(0.25);
+  ASSERT_TRUE(window.openRecording(csv));
+  const SlidingModeView& view = *window.slidingModeView();
+  window.replayBar()->setTime(1.0);
+  EXPECT_DOUBLE_EQ(view.shownParameters().epsilon, 0.7) << "the side file's, not the panel's";
+  window.replayBar()->setTime(2.0);
+  EXPECT_DOUBLE_EQ(view.shownParameters().epsilon, 1.2) << "the knob step at 1.5 s";
+  window.tuningPanel()->knob("epsilon")->spinBox()->setValue(0.3);
+  EXPECT_DOUBLE_EQ(view.shownParameters().epsilon, 1.2) << "the recording's values stand";
+  window.replayBar()->setTime(1.0);
+  EXPECT_DOUBLE_EQ(view.shownParameters().epsilon, 0.7) << "back before the step";
+  window.leaveReplay();
+  EXPECT_DOUBLE_EQ(view.shownParameters().epsilon, 0.3) << "live: the panel's again";
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <QMessageBox>
 #include <QVBoxLayout>
 
+#include "control/controller_registry.h"
 #include "plots/comparison_export.h"
 #include "plots/history_decimator.h"
 #include "plots/nice_ticks.h"
@@ -35,6 +36,22 @@ std::array<double, kChannelCount> channelValues(const TelemetrySample& s) {
           s.q[kBeta], s.force[0],     s.force[1],  s.duty[0],      s.duty[1]};
 }
 
+/// The ghost's signals where the main crane's are, so the main series' channels read them;
+/// it has no reference of its own (it follows the main one) and no duty in the telemetry.
+std::array<double, kChannelCount> ghostValues(const TelemetrySample& s) {
+  const double none = std::nan("");
+  return {s.ghost_q[kX],
+          none,
+          s.ghost_q[kTheta],
+          none,
+          s.ghost_q[kAlpha],
+          s.ghost_q[kBeta],
+          s.ghost_force[0],
+          s.ghost_force[1],
+          none,
+          none};
+}
+
 /// Tick intervals that fit a plot's height (about 30 px apart): the adapter picks its
 /// value ticks the same way, so an auto-ranged axis ends on ticks.
 int valueIntervals(const TimePlot& plot) {
@@ -49,6 +66,7 @@ LivePlotPanel::LivePlotPanel(QWidget* parent) : QWidget(parent), state_(4), show
   auto* bar = new QWidget;
   buildToolbar(bar);
   layout->addWidget(bar);
+  layout->addWidget(ghost_badge_, 0, Qt::AlignRight);
 
   struct Series {
     const char* name;
@@ -112,6 +130,19 @@ LivePlotPanel::LivePlotPanel(QWidget* parent) : QWidget(parent), state_(4), show
       overlay_ids.push_back(k);
     }
     overlay_series_.push_back(std::move(overlay_ids));
+    // The ghost's series last, hidden until it is switched on.
+    std::vector<int> ghost_ids;
+    for (const Series& s : spec.series) {
+      ghost_ids.push_back(
+          s.dashed ? -1 : plot->addSeries(QString::fromUtf8(s.name), ghostColor(), true));
+      if (ghost_ids.back() < 0) continue;
+      plot->setSeriesVisible(ghost_ids.back(), false);
+      // The legend's narrow column has room for the main signals only: the badge above the
+      // plots names the ghost's lines.
+      plot->setSeriesInLegend(ghost_ids.back(), false);
+    }
+    ghost_series_.push_back(std::move(ghost_ids));
+    drawn_ghost_.emplace_back(spec.series.size());
     layout->addWidget(plot->widget(), 1);
     drawn_.emplace_back(ps.series.size());
     specs_.push_back(std::move(ps));
@@ -179,6 +210,14 @@ void LivePlotPanel::buildToolbar(QWidget* bar) {
   held_hint_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   held_hint_->setToolTip(held_hint_->text());
   row->addWidget(held_hint_);
+  // A line of its own under the controls, while the ghost is on: the row has no room left,
+  // and a wider row would narrow the 3D view.
+  ghost_badge_ = new QLabel;
+  ghost_badge_->setObjectName("plotGhostBadge");
+  ghost_badge_->setStyleSheet(
+      QStringLiteral("QLabel { color: %1; font-weight: bold; }").arg(ghostColor().name()));
+  ghost_badge_->setToolTip(tr("The dashed orange lines are the ghost crane's (Simulator panel)"));
+  ghost_badge_->hide();
   row->addStretch(1);
 }
 
@@ -241,11 +280,42 @@ void LivePlotPanel::appendSamples(const std::vector<TelemetrySample>& samples) {
   for (const TelemetrySample& s : samples) {
     if (!history_.empty() && s.t_s < history_.latestTime()) restartClock();  // a new loop
     history_.append(s.t_s, channelValues(s), s.fresh);
+    if (s.ghost_on || ghost_was_on_) appendGhost(s);
   }
+}
+
+void LivePlotPanel::appendGhost(const TelemetrySample& s) {
+  // Switched off: one unmeasured entry ends its lines there (no line across the off time).
+  ghost_was_on_ = s.ghost_on;
+  ghost_history_.append(s.t_s, ghostValues(s), s.ghost_on && !s.ghost_stopped);
+  if (s.ghost_on && (!ghost_shown_ || s.ghost_controller != ghost_id_))
+    showGhostSeries(true, s.ghost_controller);
+}
+
+void LivePlotPanel::showGhostSeries(bool shown, ControllerId id) {
+  ghost_shown_ = shown;
+  ghost_id_ = id;
+  const QString name = shown ? QString::fromUtf8(controllerInfo(id).name).toUpper() : QString();
+  ghost_badge_->setText(tr("- - - ghost crane: %1").arg(name));
+  ghost_badge_->setVisible(shown);
+  for (int p = 0; p < plotCount(); ++p)
+    for (std::size_t s = 0; s < specs_[p].series.size(); ++s)
+      if (const int series = ghost_series_[p][s]; series >= 0) {
+        plots_[p]->setSeriesName(series, specs_[p].series[s].name + " ghost " + name);
+        plots_[p]->setSeriesVisible(series, shown);
+        if (!shown) drawn_ghost_[p][s].clear();
+      }
+}
+
+QColor LivePlotPanel::ghostColor() {
+  return QColor(230, 110, 0);  // orange, apart from every main series; the 3D ghost's hue
 }
 
 void LivePlotPanel::restartClock() {
   history_.clear();
+  ghost_history_.clear();
+  ghost_was_on_ = false;
+  if (ghost_shown_) showGhostSeries(false, -1);
   ++clock_epoch_;
   state_.resume();  // a frozen view of the old clock's times means nothing now
   state_.followTime();
@@ -358,6 +428,7 @@ ValueRange LivePlotPanel::drawPlot(int p, const std::vector<LevelSpan>& plan,
   }
   std::vector<QVector<QPointF>> overlay_points;
   drawOverlays(p, time, columns, &lo, &hi, &overlay_points);
+  if (ghost_shown_) drawGhost(p, time, columns, &lo, &hi);
   ValueRange range = state_.heldValues(p);
   if (state_.fits(p)) {
     const NiceRange nice = niceAutoRange(lo, hi, spec.min_span, valueIntervals(plot));
@@ -375,6 +446,11 @@ ValueRange LivePlotPanel::drawPlot(int p, const std::vector<LevelSpan>& plan,
                                        [](const QPointF& q) { return !std::isnan(q.y()); }));
     plot.setSeriesData(s, drawn_[p][s]);
   }
+  for (int s = 0; ghost_shown_ && s < series_count; ++s)
+    if (const int id = ghost_series_[p][s]; id >= 0) {
+      drawn_ghost_[p][s] = simplifyForPixels(drawn_ghost_[p][s], scale);
+      plot.setSeriesData(id, drawn_ghost_[p][s]);
+    }
   // Overlay points in the order drawOverlays() made them: overlay by overlay, series by series.
   std::size_t next = 0;
   for (int k = 0; k < overlayCount(); ++k)
@@ -402,6 +478,25 @@ void LivePlotPanel::drawOverlays(int p, const TimeInterval& time, int columns, d
       }
       points->push_back(std::move(pts));
     }
+  }
+}
+
+void LivePlotPanel::drawGhost(int p, const TimeInterval& time, int columns, double* lo,
+                              double* hi) {
+  const PlotSpec& spec = specs_[p];
+  const std::vector<LevelSpan> plan =
+      ghost_history_.plan(time.begin, time.end, time.span() / columns);
+  for (std::size_t s = 0; s < spec.series.size(); ++s) {
+    if (ghost_series_[p][s] < 0) continue;
+    QVector<QPointF> pts = decimateHistory(ghost_history_, plan, spec.series[s].channel, time.begin,
+                                           time.end, columns);
+    for (QPointF& pt : pts) {
+      pt.setY(pt.y() * spec.scale);
+      if (pt.x() < time.begin || pt.x() > time.end || std::isnan(pt.y())) continue;
+      *lo = std::min(*lo, pt.y());
+      *hi = std::max(*hi, pt.y());
+    }
+    drawn_ghost_[p][s] = std::move(pts);
   }
 }
 

@@ -92,6 +92,19 @@ class LivePlotPanel : public QWidget {
   static QColor overlayColor(int k);
   void hideCursor();
 
+  /// The ghost crane (docs/gui.md 4), live only: its x, θ, α, β and inputs as dashed lines
+  /// in ghostColor(), named "<signal> ghost <controller>" (the readout, the exports) and
+  /// shown in the legend as one line "- - - ghost crane: <controller>" above the plots (the
+  /// legend's narrow column has no room), from the first ghost sample until clear().
+  /// Nothing is stored or drawn for it while it is off.
+  static QColor ghostColor();
+  bool ghostShown() const { return ghost_shown_; }
+  const SignalHistory& ghostHistory() const { return ghost_history_; }
+  /// The points last given to the ghost series of main series `series` (empty if none).
+  const QVector<QPointF>& drawnGhostPoints(int plot, int series) const {
+    return drawn_ghost_[plot][series];
+  }
+
  public slots:
   void refresh();
   void setPaused(bool paused);
@@ -132,6 +145,16 @@ class LivePlotPanel : public QWidget {
   /// Draws the overlays of plot p; widens [lo, hi] to their values in the shown range.
   void drawOverlays(int p, const TimeInterval& time, int columns, double* lo, double* hi,
                     std::vector<QVector<QPointF>>* points);
+  void appendGhost(const TelemetrySample& s);
+  void showGhostSeries(bool shown, ControllerId id);
+  /// Draws the ghost's series of plot p; widens [lo, hi] to its values in the shown range.
+  void drawGhost(int p, const TimeInterval& time, int columns, double* lo, double* hi);
+  SignalHistory ghost_history_;  ///< the ghost's signals in the main channels' places
+  std::vector<std::vector<int>> ghost_series_;  ///< per plot, per main series: its ghost's, or -1
+  std::vector<std::vector<QVector<QPointF>>> drawn_ghost_;
+  bool ghost_shown_ = false;
+  bool ghost_was_on_ = false;
+  ControllerId ghost_id_ = -1;
   PlotViewState state_;
   std::vector<std::unique_ptr<TimePlot>> plots_;
   std::vector<PlotSpec> specs_;
@@ -143,6 +166,7 @@ class LivePlotPanel : public QWidget {
   QCheckBox* auto_range_ = nullptr;
   QLabel* paused_badge_ = nullptr;
   QLabel* held_hint_ = nullptr;
+  QLabel* ghost_badge_ = nullptr;  ///< names the ghost's lines while they are shown
   QComboBox* inputs_ = nullptr;
   QAction* pause_action_ = nullptr;
   QAction* auto_range_action_ = nullptr;

@@ -82,6 +82,7 @@ class QtChartsTimePlot final : public TimePlot {
   int addSeries(const QString& name, const QColor& color, bool dashed) override;
   void setSeriesData(int series, const QVector<QPointF>& points) override;
   void setSeriesVisible(int series, bool visible) override;
+  void setSeriesInLegend(int series, bool in_legend) override;
   void setSeriesName(int series, const QString& name) override;
   void setTimeRange(double t_begin, double t_end) override;
   void setValueRange(double low, double high) override;
@@ -130,6 +131,7 @@ class QtChartsTimePlot final : public TimePlot {
     QPen pen;
     QString name;
     bool visible = true;
+    bool in_legend = true;
     std::vector<QLineSeries*> pieces;  ///< piece 0 carries the legend marker
     std::vector<int> sizes;            ///< points last given to each piece
   };
@@ -378,6 +380,15 @@ int QtChartsTimePlot::seriesPieces(int series) const {
 void QtChartsTimePlot::setSeriesVisible(int series, bool visible) {
   series_[series].visible = visible;
   for (QLineSeries* p : series_[series].pieces) p->setVisible(visible);
+  if (!series_[series].in_legend) setSeriesInLegend(series, false);  // showing shows its marker
+}
+
+void QtChartsTimePlot::setSeriesInLegend(int series, bool in_legend) {
+  Series& s = series_[series];
+  s.in_legend = in_legend;
+  if (s.pieces.empty()) return;
+  for (QLegendMarker* m : chart_->legend()->markers(s.pieces.front()))
+    m->setVisible(in_legend && s.visible);
 }
 
 void QtChartsTimePlot::setSeriesName(int series, const QString& name) {

@@ -34,6 +34,8 @@ class TimePlot : public QObject {
   virtual void setSeriesData(int series, const QVector<QPointF>& points) = 0;
   virtual void setSeriesVisible(int series, bool visible) = 0;
   virtual void setSeriesName(int series, const QString& name) = 0;
+  /// Whether the series has a legend entry (default: yes); drawn either way when visible.
+  virtual void setSeriesInLegend(int /*series*/, bool /*in_legend*/) {}
   /// Ranges shown; tick steps are 1, 2 or 5 x 10^k and labels carry the decimals they need.
   virtual void setTimeRange(double t_begin, double t_end) = 0;
   virtual void setValueRange(double low, double high) = 0;

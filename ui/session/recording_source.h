@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "analysis/run_events.h"
+#include "control/controller_registry.h"
 #include "runtime/telemetry_ring.h"
 
 namespace cranelab::ui {
@@ -24,6 +25,10 @@ struct ReplayRun {
   std::vector<TelemetrySample> samples;
   /// The side file's experiment and step events (start and end), in file order.
   std::vector<RunEvent> events;
+  /// The controller settings in force, from the side file: the run's `parameters` at the
+  /// first row's time, then every `parameters` event (a knob step), in time order. Empty
+  /// when the side file says nothing (then the panel's values stand in).
+  std::vector<std::pair<double, ControllerSettings>> settings;
   std::vector<std::string> warnings;  ///< what was read but looked wrong
   /// Where runs are aligned for an overlay: the experiment's start when the side file has
   /// one, else the first row's time.

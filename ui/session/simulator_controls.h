@@ -8,6 +8,7 @@
 #include <string>
 
 #include "dynamics/types.h"
+#include "runtime/ghost_run.h"
 
 namespace cranelab::ui {
 
@@ -32,6 +33,14 @@ class SimulatorControls {
   /// Not while the drives are on: the crane back to its start pose at rest (a fresh
   /// connection; the loop's clock restarts).
   virtual bool resetCrane(std::string* error) = 0;
+  /// The ghost crane (docs/gui.md 11.2): a second simulated crane run by another controller
+  /// on the same moves and pushes, or off. False, with the reason, when refused; it stays
+  /// set across the simulator's restarts (new switches, a reset).
+  virtual bool setGhost(const GhostSettings& /*ghost*/, std::string* error) {
+    if (error) *error = "this simulator has no ghost crane";
+    return false;
+  }
+  virtual GhostSettings ghost() const { return {}; }
 };
 
 }  // namespace cranelab::ui

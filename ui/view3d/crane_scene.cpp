@@ -432,6 +432,24 @@ osg::ref_ptr<osg::StateSet> makeStaleState() {
   return state;
 }
 
+/// The ghost crane's look: translucent orange (the plots' ghost colour) over every part,
+/// drawn after the opaque crane and without depth writes, so neither hides the other.
+osg::ref_ptr<osg::StateSet> makeGhostState() {
+  const osg::Vec4 ghost(1.0f, 0.5f, 0.05f, 0.35f);
+  osg::ref_ptr<osg::StateSet> state = new osg::StateSet;
+  osg::ref_ptr<osg::Material> material = new osg::Material;
+  material->setAmbient(osg::Material::FRONT_AND_BACK, ghost);
+  material->setDiffuse(osg::Material::FRONT_AND_BACK, ghost);
+  material->setSpecular(osg::Material::FRONT_AND_BACK, osg::Vec4(0, 0, 0, 1));
+  const auto override_on = osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE;
+  state->setAttributeAndModes(material, override_on);
+  state->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA),
+                              override_on);
+  state->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false), override_on);
+  state->setRenderBinDetails(20, "DepthSortedBin", osg::StateSet::OVERRIDE_RENDERBIN_DETAILS);
+  return state;
+}
+
 osg::BoundingBox boundsOf(osg::Node* node) {
   osg::ComputeBoundsVisitor visitor;
   visitor.setTraversalMask(~kLabelMask);
@@ -458,6 +476,7 @@ CraneScene::CraneScene(double cable_length_m) : root_(new osg::Group), crane_(ne
   addTrail();
   addLabels();
   addBanner();
+  addGhost();
   stale_state_ = makeStaleState();
   measureRigidParts();
   setPose(cranePose(Vec4::Zero(), cable_length_m));
@@ -509,6 +528,49 @@ void CraneScene::addMovingParts() {
   shadow_ = new osg::MatrixTransform;
   shadow_->addChild(makeShadow());
   for (osg::Node* node : {cable_.get(), payload_.get(), shadow_.get()}) crane_->addChild(node);
+}
+
+void CraneScene::addGhost() {
+  ghost_ = new osg::Group;
+  ghost_->setStateSet(makeGhostState());
+  ghost_slewing_ = new osg::MatrixTransform;
+  ghost_trolley_ = new osg::MatrixTransform;
+  ghost_cable_ = new osg::MatrixTransform;
+  ghost_payload_ = new osg::MatrixTransform;
+  // The same geometry nodes as the crane's, under transforms of the ghost's pose.
+  ghost_slewing_->addChild(jib_);
+  ghost_trolley_->addChild(trolley_->getChild(0));
+  ghost_slewing_->addChild(ghost_trolley_);
+  ghost_cable_->addChild(cable_->getChild(0));
+  ghost_payload_->addChild(payload_->getChild(0));
+  for (osg::Node* node : {ghost_slewing_.get(), ghost_cable_.get(), ghost_payload_.get()})
+    ghost_->addChild(node);
+  ghost_->setNodeMask(0u);
+  root_->addChild(ghost_);
+}
+
+void CraneScene::setGhostPose(const CranePose& pose) {
+  ghost_slewing_->setMatrix(toOsg(pose.jib_rotation, Eigen::Vector3d::Zero()));
+  ghost_trolley_->setMatrix(
+      osg::Matrixd::translate(pose.jib_rotation.col(0).dot(pose.trolley), 0.0, 0.0));
+  ghost_cable_->setMatrix(osg::Matrixd::scale(1.0, 1.0, (pose.payload - pose.trolley).norm()) *
+                          toOsg(pose.payload_rotation, pose.trolley));
+  const double size = payload_size_;
+  ghost_payload_->setMatrix(osg::Matrixd::scale(size, size, size) *
+                            toOsg(pose.payload_rotation, pose.payload));
+  ghost_->setNodeMask(~0u);
+}
+
+void CraneScene::hideGhost() {
+  ghost_->setNodeMask(0u);
+}
+
+bool CraneScene::ghostShown() const {
+  return ghost_->getNodeMask() != 0u;
+}
+
+osg::BoundingBox CraneScene::ghostPayloadBounds() const {
+  return ghostShown() ? boundsOf(ghost_payload_) : osg::BoundingBox();
 }
 
 void CraneScene::addTarget() {

@@ -45,6 +45,14 @@ class CraneScene {
   bool stale() const { return stale_; }
   /// The payload's drawn size, as a factor on its length (1 = nominal).
   void setPayloadSize(double linear_scale);
+  /// The ghost crane (docs/gui.md 3): the jib, trolley, cable and payload drawn again at
+  /// `pose`, translucent orange, after the crane and without writing depth, so the crane
+  /// shows through it. Hidden until set; hideGhost() hides it again.
+  void setGhostPose(const CranePose& pose);
+  void hideGhost();
+  bool ghostShown() const;
+  /// Bounds of the ghost's payload as drawn now (invalid while hidden), for tests.
+  osg::BoundingBox ghostPayloadBounds() const;
   /// The viewport in pixels, for the banner's screen-space camera.
   void setViewportSize(int width_px, int height_px);
 
@@ -67,6 +75,7 @@ class CraneScene {
   void addTrail();
   void addLabels();
   void addBanner();
+  void addGhost();
   void measureRigidParts();
 
   osg::ref_ptr<osg::Group> root_;
@@ -82,6 +91,9 @@ class CraneScene {
   osg::ref_ptr<osg::MatrixTransform> target_ring_;
   osg::ref_ptr<osg::Geometry> trail_;
   osg::ref_ptr<osg::StateSet> stale_state_;
+  // The ghost: transforms of its own over the crane's shared geometry.
+  osg::ref_ptr<osg::Group> ghost_;
+  osg::ref_ptr<osg::MatrixTransform> ghost_slewing_, ghost_trolley_, ghost_cable_, ghost_payload_;
   osg::ref_ptr<osg::Camera> banner_camera_;
   osg::ref_ptr<osg::MatrixTransform> banner_;
   double banner_width_px_ = 0.0;  ///< the banner text at scale 1

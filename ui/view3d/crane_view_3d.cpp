@@ -105,6 +105,8 @@ struct CraneView3D::Impl {
   double target_x_m = 0.0;
   double target_theta_rad = 0.0;
   bool stale = false;
+  bool ghost_on = false;
+  Vec4 ghost_q = Vec4::Zero();
   double payload_mass_scale = 1.0;
   view3d::PayloadTrail trail;
   bool scene_dirty = true;
@@ -273,6 +275,10 @@ void CraneView3D::Impl::applyStateToScene() {
   scene.setPayloadSize(std::cbrt(payload_mass_scale));  // volume follows the mass
   scene.setStale(stale);
   scene.setPose(view3d::cranePose(q, cable_length_m));
+  if (ghost_on)
+    scene.setGhostPose(view3d::cranePose(ghost_q, cable_length_m));
+  else
+    scene.hideGhost();
   if (has_target) {
     scene.setTarget(view3d::restingPayloadPosition(target_x_m, target_theta_rad, cable_length_m));
   } else {
@@ -405,6 +411,29 @@ void CraneView3D::setCraneState(const Vec4& q, double time_s) {
   impl_->q = q;
   impl_->trail.append(time_s, view3d::cranePose(q, impl_->cable_length_m).payload);
   impl_->scene_dirty = true;
+}
+
+void CraneView3D::setGhostState(const Vec4& q) {
+  if (!q.allFinite()) return;
+  impl_->ghost_on = true;
+  impl_->ghost_q = q;
+  impl_->scene_dirty = true;
+}
+
+void CraneView3D::hideGhost() {
+  if (!impl_->ghost_on) return;
+  impl_->ghost_on = false;
+  impl_->scene_dirty = true;
+}
+
+bool CraneView3D::ghostShown() const {
+  impl_->applyStateToScene();
+  return impl_->scene.ghostShown();
+}
+
+std::array<Eigen::Vector3d, 2> CraneView3D::ghostPayloadBounds() const {
+  impl_->applyStateToScene();
+  return toArray(impl_->scene.ghostPayloadBounds());
 }
 
 void CraneView3D::setStale(bool stale) {

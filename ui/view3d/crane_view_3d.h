@@ -62,6 +62,13 @@ class CraneView3D : public QWidget {
   /// next setCraneState still moves the crane.
   void setStale(bool stale);
   bool isStale() const;
+  /// The ghost crane (a second controller on the simulator, docs/gui.md 3) at q, drawn
+  /// translucent over the crane with the same model; non-finite states are ignored.
+  void setGhostState(const Vec4& q);
+  void hideGhost();
+  bool ghostShown() const;
+  /// For tests: the ghost's payload as drawn now, {min, max}; min > max while it is hidden.
+  std::array<Eigen::Vector3d, 2> ghostPayloadBounds() const;
   /// The payload's mass as a multiple of the nominal one (the simulator's mass switch). The
   /// drawn payload's volume follows it: its size scales by the cube root. Ignored unless
   /// positive and finite; default 1.
