@@ -21,7 +21,6 @@ add_library(cranelab_cli STATIC
   cli/command_dispatch.cpp
   cli/compare_command.cpp
   cli/controller_options.cpp
-  cli/export_command.cpp
   cli/helper_program.cpp
   cli/params_command.cpp
   cli/run_command.cpp
@@ -49,7 +48,6 @@ add_library(cranelab_cli STATIC
 target_include_directories(cranelab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cranelab_cli PUBLIC cranelab_core cranelab_runtime cranelab_hal_factory
                                           cranelab_ui_runtime_link Qt6::Core)
-target_link_libraries(cranelab_cli PRIVATE PkgConfig::MATIO ZLIB::ZLIB)
 target_compile_definitions(cranelab_cli PRIVATE CRANELAB_VERSION="${PROJECT_VERSION}")
 add_library(cranelab_app STATIC
   gui/drawing_ab_benchmark.cpp
@@ -98,3 +96,12 @@ target_compile_definitions(cranelab_report PRIVATE CRANELAB_VERSION="${PROJECT_V
 add_executable(cranelab-report report/report_main.cpp)
 target_link_libraries(cranelab-report PRIVATE cranelab_report)
 add_dependencies(cranelab cranelab-report)
+
+# `cranelab export` executes cranelab-export, found the same way: libmatio brings HDF5, curl
+# and GnuTLS, which in cranelab would load with every command (most of its start-up).
+add_library(cranelab_export STATIC cli/export_command.cpp)
+target_link_libraries(cranelab_export PUBLIC cranelab_cli PRIVATE PkgConfig::MATIO ZLIB::ZLIB)
+target_compile_definitions(cranelab_export PRIVATE CRANELAB_VERSION="${PROJECT_VERSION}")
+add_executable(cranelab-export export/export_main.cpp)
+target_link_libraries(cranelab-export PRIVATE cranelab_export)
+add_dependencies(cranelab cranelab-export)

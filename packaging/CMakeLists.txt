@@ -5,6 +5,7 @@
 #   bin/cranelab, bin/cranelab-emulator
 #   libexec/cranelab/cranelab-gui           (the window; `cranelab gui` executes it)
 #   libexec/cranelab/cranelab-report        (`cranelab report` executes it)
+#   libexec/cranelab/cranelab-export        (`cranelab export` executes it)
 #   share/cranelab/{params,gains,...}/...   (resources/ but its icons)
 #   share/applications/io.github.cranelab.CraneLab.desktop
 #   share/metainfo/io.github.cranelab.CraneLab.metainfo.xml
@@ -91,7 +92,7 @@ install(TARGETS cranelab cranelab-emulator RUNTIME DESTINATION ${CMAKE_INSTALL_B
 # The operator window, executed by `cranelab gui` (app/gui/gui_launcher.h), not a command.
 install(TARGETS cranelab-gui RUNTIME DESTINATION ${CRANELAB_GUI_LIBEXEC_DIR})
 # `cranelab report`'s program (app/cli/helper_program.h), found where cranelab-gui is.
-install(TARGETS cranelab-report RUNTIME DESTINATION ${CRANELAB_GUI_LIBEXEC_DIR})
+install(TARGETS cranelab-report cranelab-export RUNTIME DESTINATION ${CRANELAB_GUI_LIBEXEC_DIR})
 foreach(rel IN LISTS CRANELAB_DATA_FILES)
   get_filename_component(subdir ${rel} DIRECTORY)
   install(FILES ${PROJECT_SOURCE_DIR}/resources/${rel}

@@ -1,7 +1,6 @@
 #include "cli/command_dispatch.h"
 
 #include "cli/compare_command.h"
-#include "cli/export_command.h"
 #include "cli/helper_program.h"
 #include "cli/params_command.h"
 #include "cli/run_command.h"
@@ -38,7 +37,7 @@ int dispatch(const std::vector<std::string>& args, std::ostream& out, std::ostre
   if (command == "params") return runParams(rest, out, err);
   if (command == "run") return runRealTime(rest, out, err);
   if (command == "compare") return runCompare(rest, out, err);
-  if (command == "export") return runExport(rest, out, err);
+  if (command == "export") return execHelperProgram("cranelab-export", rest, err);  // libmatio
   if (command == "report") return execHelperProgram("cranelab-report", rest, err);  // Qt GUI
   if (command == "--help" || command == "-h" || command == "help") {
     printHelp(out);

@@ -1,6 +1,6 @@
 add_executable(cli_tests config_test.cpp recorder_test.cpp number_text_test.cpp
                          recording_file_test.cpp replay_loader_test.cpp)
-target_link_libraries(cli_tests PRIVATE cranelab_app GTest::gtest_main)
+target_link_libraries(cli_tests PRIVATE cranelab_app cranelab_export GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE CRANELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 

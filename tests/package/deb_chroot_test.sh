@@ -67,7 +67,7 @@ done
 echo "   Depends has libc6, libstdc++6, the Qt 6 and OpenSceneGraph runtime libraries"
 contents=$(dpkg-deb -c "$deb" | awk '{print $6}')
 for f in ./usr/bin/cranelab ./usr/bin/cranelab-emulator ./usr/libexec/cranelab/cranelab-gui \
-         ./usr/libexec/cranelab/cranelab-report \
+         ./usr/libexec/cranelab/cranelab-report ./usr/libexec/cranelab/cranelab-export \
          ./usr/share/cranelab/params/inteco-tower-crane.json \
          ./usr/share/applications/io.github.cranelab.CraneLab.desktop \
          ./usr/share/metainfo/io.github.cranelab.CraneLab.metainfo.xml \

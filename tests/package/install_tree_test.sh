@@ -18,7 +18,7 @@ root=$dest/usr
 
 echo "== promised files"
 expect=(
-  bin/cranelab bin/cranelab-emulator libexec/cranelab/cranelab-gui libexec/cranelab/cranelab-report
+  bin/cranelab bin/cranelab-emulator libexec/cranelab/cranelab-gui libexec/cranelab/cranelab-report libexec/cranelab/cranelab-export
   share/cranelab/params/inteco-tower-crane.json
   share/cranelab/gains/ismc-default.json share/cranelab/gains/smc-default.json
   share/applications/$app_id.desktop
@@ -35,7 +35,7 @@ mapfile -t expect < <(printf '%s\n' "${expect[@]}" | awk '!seen[$0]++')
 for f in "${expect[@]}"; do
   if [ -f "$root/$f" ] && [ -s "$root/$f" ]; then echo "  ok  /usr/$f"; else fail "missing or empty: /usr/$f"; fi
 done
-for f in bin/cranelab bin/cranelab-emulator libexec/cranelab/cranelab-gui libexec/cranelab/cranelab-report; do [ -x "$root/$f" ] || fail "/usr/$f is not executable"; done
+for f in bin/cranelab bin/cranelab-emulator libexec/cranelab/cranelab-gui libexec/cranelab/cranelab-report libexec/cranelab/cranelab-export; do [ -x "$root/$f" ] || fail "/usr/$f is not executable"; done
 
 echo "== icon PNGs have their nominal size"
 for size in 16 32 48 64 128 256; do
@@ -83,6 +83,9 @@ ver=$("$root/bin/cranelab" --version) || fail "/usr/bin/cranelab --version exite
 "$root/bin/cranelab" report --help | grep -q '^usage: cranelab report' &&
   echo "  ok  cranelab report --help (runs the installed libexec/cranelab/cranelab-report)" ||
   fail "cranelab report --help did not run the installed cranelab-report"
+"$root/bin/cranelab" export --help | grep -q '^usage: cranelab export' &&
+  echo "  ok  cranelab export --help (runs the installed libexec/cranelab/cranelab-export)" ||
+  fail "cranelab export --help did not run the installed cranelab-export"
 # Without cranelab-gui beside it or in ../libexec/cranelab: a clear message and status 2.
 mkdir -p "$dest/lonely/bin" && cp "$root/bin/cranelab" "$dest/lonely/bin/"
 lonely_rc=0
