@@ -34,7 +34,7 @@ install_packages() {
 }
 
 # What `./setup.sh test` leaves in the tree: build/, build-asan/, build-tsan/, build-fuzz/ and
-# the package test's Debian root came to 6.1 GB in a fresh clone (du -sh, 2026-12-16), plus
+# the package test's Debian root came to 6.4 GB in a fresh clone (du -sh, 2026-12-16), plus
 # ccache's cache (at most 5 GB) and the tests' temporary files. A full disk stops the
 # compiler with "No space left on device" well into the run: say so at the start.
 check_free_space() {  # check_free_space NEED_GB DIR...
