@@ -7,15 +7,6 @@
 
 namespace cranelab {
 
-bool isInvertible(const Mat2& m) {
-  // The largest |entry| without Eigen's visitor (a tenth of the control law's time). With a
-  // NaN entry std::max may pass over it, but the determinant is then NaN and fails the
-  // comparison, so the answer is the same as cwiseAbs().maxCoeff()'s.
-  const double scale = std::max(std::max(std::abs(m(0, 0)), std::abs(m(1, 0))),
-                                std::max(std::abs(m(0, 1)), std::abs(m(1, 1))));
-  return std::isfinite(scale) && scale > 0.0 && std::abs(m.determinant()) > 1e-12 * scale * scale;
-}
-
 ReducedDynamics reduceDynamics(const PlantModel& model, const Vec4& q, const Vec4& qd) {
   // One evaluation of M, C and G (the same bits as massMatrix(), coriolis(), gravity()).
   const RigidBodyTerms t = model.terms(q, qd);

@@ -5,6 +5,11 @@
 //   B1 = B11 - M12 M22^-1 B21,  B2 = B21 - M21 M11^-1 B11,  G1 = -M12 M22^-1 G2.
 // B11/B21 hold Coriolis terms (and actuated gravity, zero for this crane) only:
 // the nominal model never contains friction.
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/LU>
+
 #include "dynamics/plant_model.h"
 
 namespace cranelab {
@@ -20,7 +25,15 @@ struct ReducedDynamics {
 
 ReducedDynamics reduceDynamics(const PlantModel& model, const Vec4& q, const Vec4& qd);
 
-/// True when a 2x2 matrix is numerically invertible.
-bool isInvertible(const Mat2& m);
+/// True when a 2x2 matrix is numerically invertible. Inline: the control law asks five
+/// times a step, and the call cost as much as the test.
+inline bool isInvertible(const Mat2& m) {
+  // The largest |entry| without Eigen's visitor (a tenth of the control law's time). With a
+  // NaN entry std::max may pass over it, but the determinant is then NaN and fails the
+  // comparison, so the answer is the same as cwiseAbs().maxCoeff()'s.
+  const double scale = std::max(std::max(std::abs(m(0, 0)), std::abs(m(1, 0))),
+                                std::max(std::abs(m(0, 1)), std::abs(m(1, 1))));
+  return std::isfinite(scale) && scale > 0.0 && std::abs(m.determinant()) > 1e-12 * scale * scale;
+}
 
 }  // namespace cranelab

@@ -9,27 +9,6 @@
 
 namespace cranelab {
 
-Vec2 SlidingModeController::surface(const CraneState& x, const Reference& r,
-                                    const ControllerState& z) const {
-  const SlidingGains& g = config_.gains;
-  const Vec2 e_a = actuated(x.q) - r.position;
-  Vec2 s = (actuated(x.qd) - r.velocity) + g.lambda1.cwiseProduct(e_a) +
-           g.alpha.cwiseProduct(unactuated(x.qd)) + g.lambda3.cwiseProduct(unactuated(x.q));
-  if (usesIntegral()) s += g.lambda2.cwiseProduct(z.integral_error);
-  return s;
-}
-
-Vec2 SlidingModeController::integralRate(const CraneState& x, const Reference& r,
-                                         const ControllerState& z) const {
-  Vec2 rate = stateRate(x, r);
-  if (!usesIntegral() || !config_.conditional_integration || !(config_.epsilon > 0.0)) return rate;
-  const Vec2 s = surface(x, r, z);
-  for (int i = 0; i < 2; ++i)
-    if (std::abs(s[i]) >= config_.epsilon && s[i] * config_.gains.lambda2[i] * rate[i] > 0.0)
-      rate[i] = 0.0;
-  return rate;
-}
-
 ControllerState SlidingModeController::initialState(const CraneState& x0,
                                                     const Reference& r) const {
   ControllerState z;

@@ -10,6 +10,8 @@
 // Along a trajectory q_d(t) (not only a set-point) the same derivation with
 // e_a = q_a - q_d gives  -l1 (q_a' - q_d') + q_d''  in place of  -l1 q_a'
 // (docs/control.md); for a set-point q_d' = q_d'' = 0 and the law is the one above.
+#include <cmath>
+
 #include "control/controller.h"
 #include "control/gains.h"
 #include "control/reference.h"
@@ -83,5 +85,28 @@ class SlidingModeController {
   const PlantModel& nominal_;
   ControllerConfig config_;
 };
+
+// Inline: the ISMC's state rate asks for both at each of a step's four RK4 stages, and the
+// calls cost as much as their arithmetic.
+inline Vec2 SlidingModeController::surface(const CraneState& x, const Reference& r,
+                                           const ControllerState& z) const {
+  const SlidingGains& g = config_.gains;
+  const Vec2 e_a = actuated(x.q) - r.position;
+  Vec2 s = (actuated(x.qd) - r.velocity) + g.lambda1.cwiseProduct(e_a) +
+           g.alpha.cwiseProduct(unactuated(x.qd)) + g.lambda3.cwiseProduct(unactuated(x.q));
+  if (usesIntegral()) s += g.lambda2.cwiseProduct(z.integral_error);
+  return s;
+}
+
+inline Vec2 SlidingModeController::integralRate(const CraneState& x, const Reference& r,
+                                                const ControllerState& z) const {
+  Vec2 rate = stateRate(x, r);
+  if (!usesIntegral() || !config_.conditional_integration || !(config_.epsilon > 0.0)) return rate;
+  const Vec2 s = surface(x, r, z);
+  for (int i = 0; i < 2; ++i)
+    if (std::abs(s[i]) >= config_.epsilon && s[i] * config_.gains.lambda2[i] * rate[i] > 0.0)
+      rate[i] = 0.0;
+  return rate;
+}
 
 }  // namespace cranelab

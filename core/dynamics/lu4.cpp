@@ -121,8 +121,8 @@ Vec4 solvePartialPivLu4(const Mat4& a, const Vec4& b) {
   return solveDense(a, b);
 }
 
-Vec4 solveWithActuatedRowsHeld(const Eigen::Matrix<double, 2, 4>& swing_rows,
-                               const Vec2& swing_rhs) {
+Vec4 detail::solveWithActuatedRowsHeldFolded(const Eigen::Matrix<double, 2, 4>& swing_rows,
+                                             const Vec2& swing_rhs) {
   Mat4 a;
   a.row(0) << 1.0, 0.0, 0.0, 0.0;
   a.row(1) << 0.0, 1.0, 0.0, 0.0;

@@ -49,12 +49,14 @@ SwingRows PaperModel::swingRows(const Vec4& q, const Vec4& qd) const {
 Mat4 PaperModel::massMatrix(const Vec4& q, const SwingTrig& t) const {
   const CraneParameters& p = parameters();
   const double m1 = p.trolley_mass_kg, m2 = p.payload_mass_kg, L = p.cable_length_m;
-  const double x = q[kX], ca = t.ca, cb = t.cb;
+  const double x = q[kX], ca = t.ca;
   const DoubleAngleCos c2 = doubleAngleCos(q);
   const double m11 = p.jib_inertia_kgm2 + 0.75 * L * L * m2 + (m1 + m2) * x * x -
                      0.25 * L * L * m2 * c2.c2a - 0.5 * L * L * m2 * ca * ca * c2.c2b;
-  const double m13 = L * m2 * x * ca * cb;  // m24
   const SwingMass s = swingMass(p, x, t);
+  // m24 as printed, the same expression as m42: one value, which stiction.cpp's check of a
+  // crane at rest takes from the swing rows.
+  const double m13 = s.m31;
   // Every entry written once: Mat4::Zero() and then the entries made GCC zero the matrix
   // with `rep stos`, whose start-up was most of this function's time. The zeros are +0 as
   // before (lu4.cpp's fast path relies on them).

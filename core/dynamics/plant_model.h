@@ -52,17 +52,43 @@ template <typename Value, typename Compute>
 }
 }  // namespace detail
 
+namespace detail {
+/// Below this |angle|, sin(angle) is angle and cos(angle) is 1 exactly: |sin x - x| <= |x|^3/6
+/// and 1 - cos x <= x^2/2 are below half an ulp of x and of 1, so these are the correctly
+/// rounded values, and glibc's sin, cos and sincos return them as they are (their first
+/// test, |x| < 2^-27; tests/core/rigid_body_terms_test.cpp compares the bits). A crane at
+/// rest swings below 1e-8 rad for most of a long run: no libm call for that angle then.
+inline constexpr double kTinyAngle = 0x1p-27;
+
+[[gnu::always_inline]] inline void sinCos(double x, double* s, double* c) {
+  if (std::abs(x) < kTinyAngle) {  // false for a NaN, which goes to libm
+    *s = x;
+    *c = 1.0;
+    return;
+  }
+  // GCC turns the pair into one sincos call; glibc's sincos gives the same bits as its sin
+  // and cos (checked in tests/core/rigid_body_terms_test.cpp).
+  *s = std::sin(x);
+  *c = std::cos(x);
+}
+
+[[gnu::always_inline]] inline double cosOf(double x) {
+  return std::abs(x) < kTinyAngle ? 1.0 : std::cos(x);
+}
+}  // namespace detail
+
 inline SwingTrig swingTrig(const Vec4& q) {
-  // GCC turns each sin/cos pair into one sincos call; glibc's sincos gives the same bits as
-  // its sin and cos (checked in tests/core/rigid_body_terms_test.cpp).
   return detail::memoised<SwingTrig>(q, [](double a, double b) {
-    return SwingTrig{std::sin(a), std::cos(a), std::sin(b), std::cos(b)};
+    SwingTrig t;
+    detail::sinCos(a, &t.sa, &t.ca);
+    detail::sinCos(b, &t.sb, &t.cb);
+    return t;
   });
 }
 
 inline DoubleAngleCos doubleAngleCos(const Vec4& q) {
   return detail::memoised<DoubleAngleCos>(q, [](double a, double b) {
-    return DoubleAngleCos{std::cos(2.0 * a), std::cos(2.0 * b)};
+    return DoubleAngleCos{detail::cosOf(2.0 * a), detail::cosOf(2.0 * b)};
   });
 }
 

@@ -15,9 +15,8 @@ Vec2 Plant::appliedForce(const HeldInput& in, const Vec2& qd_a) const {
   return actuators_.forceFor(in.duty, qd_a);
 }
 
-Vec4 Plant::acceleration(const CraneState& x, const HeldInput& in, const StuckAxes& stuck) const {
-  // Both axes held: the input acts on the held rows only, which the constraint replaces.
-  if (stuck.held[0] && stuck.held[1]) return bothHeldAcceleration(*model_, x.q, x.qd);
+Vec4 Plant::accelerationNotBothHeld(const CraneState& x, const HeldInput& in,
+                                    const StuckAxes& stuck) const {
   const Vec2 u = appliedForce(in, actuated(x.qd));
   if (!stuck.any())
     return forwardDynamics(*model_, x.q, x.qd, u, config_.friction != FrictionMode::kOff);
@@ -46,14 +45,21 @@ StuckAxes Plant::stuckAxes(const CraneState& start, const Vec4& start_accelerati
     CraneState rest = start;
     for (int i = 0; i < 2; ++i)
       if (stuck.held[i]) rest.qd[i] = 0.0;
-    const HeldDynamics held =
-        heldForwardDynamics(*model_, rest.q, rest.qd, appliedForce(in, actuated(rest.qd)), stuck);
-    const Vec2& hold = held.holding_force;
-    *held_acceleration = held.qdd;
+    const Vec2 u = appliedForce(in, actuated(rest.qd));
+    Vec2 hold;                             // |holding force| of each axis
+    if (stuck.held[0] && stuck.held[1]) {  // a crane at rest: most steps of a long run
+      const BothHeldCheck both = bothHeldCheck(*model_, rest.q, rest.qd, u);
+      hold = both.holding_magnitude;
+      *held_acceleration = both.qdd;
+    } else {
+      const HeldDynamics held = heldForwardDynamics(*model_, rest.q, rest.qd, u, stuck);
+      hold = held.holding_force.cwiseAbs();
+      *held_acceleration = held.qdd;
+    }
     int worst = -1;
     double worst_ratio = 1.0;
     for (int i = 0; i < 2; ++i) {
-      const double ratio = std::abs(hold[i]) / coulombLevel(model_->parameters(), i);
+      const double ratio = hold[i] / coulombLevel(model_->parameters(), i);
       if (stuck.held[i] && ratio > worst_ratio) worst = i, worst_ratio = ratio;
     }
     if (worst < 0) break;

@@ -73,11 +73,22 @@ class Plant {
   }
   bool candidateFromTheStart(const CraneState& start, const Vec4& start_acceleration, int i,
                              double h) const;
+  /// acceleration() when at most one axis is held.
+  Vec4 accelerationNotBothHeld(const CraneState& x, const HeldInput& in,
+                               const StuckAxes& stuck) const;
 
   PlantConfig config_;
   std::unique_ptr<PlantModel> model_;
   Actuators actuators_;
 };
+
+// Inline: the stages of a crane at rest (most of a long run) are the first branch.
+inline Vec4 Plant::acceleration(const CraneState& x, const HeldInput& in,
+                                const StuckAxes& stuck) const {
+  // Both axes held: the input acts on the held rows only, which the constraint replaces.
+  if (stuck.held[0] && stuck.held[1]) return bothHeldAcceleration(*model_, x.q, x.qd);
+  return accelerationNotBothHeld(x, in, stuck);
+}
 
 template <int N, typename ExtraRate>
 Eigen::Matrix<double, N, 1> Plant::stepWith(const Eigen::Matrix<double, N, 1>& y,

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <Eigen/LU>
@@ -280,6 +281,34 @@ TEST_P(RigidBodyTermsTest, BothHeldAccelerationEqualsTheConstrainedSolveBitForBi
   }
 }
 
+// The stick-slip check of a crane at rest (both axes held): bothHeldCheck's q'' and holding
+// force magnitudes are heldForwardDynamics' bit for bit, for inputs of either sign, zeros of
+// either sign, non-finite inputs, swing angles too small for libm's sin and cos, and x = 0.
+TEST_P(RigidBodyTermsTest, BothHeldCheckEqualsHeldForwardDynamicsBitForBit) {
+  const auto model = makePlantModel(GetParam(), CraneParameters{});
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> force(-30.0, 30.0), small(-1.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, 9);
+  const double special[] = {0.0, -0.0, std::numeric_limits<double>::infinity(),
+                            -std::numeric_limits<double>::infinity(),
+                            std::numeric_limits<double>::quiet_NaN()};
+  const StuckAxes both{{true, true}};
+  for (int i = 0; i < 200000; ++i) {
+    CraneState s = randomState(rng);
+    s.qd[kX] = s.qd[kTheta] = 0.0;
+    if (i % 3 == 0) s.q[kAlpha] *= 1e-9;  // below 2^-27: no libm call
+    if (i % 5 == 0) s.q[kBeta] *= 1e-12;
+    Vec2 u(i % 2 ? small(rng) : force(rng), i % 2 ? small(rng) : force(rng));
+    for (double& v : u)
+      if (const int k = pick(rng); k < static_cast<int>(std::size(special))) v = special[k];
+    const BothHeldCheck fast = bothHeldCheck(*model, s.q, s.qd, u);
+    const HeldDynamics full = heldForwardDynamics(*model, s.q, s.qd, u, both);
+    ASSERT_TRUE(sameBits(fast.qdd, full.qdd)) << "state " << i;
+    ASSERT_TRUE(sameBits(fast.holding_magnitude, full.holding_force.cwiseAbs()))
+        << "state " << i << ", u " << u.transpose();
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(BothModels, RigidBodyTermsTest,
                          ::testing::Values(ModelKind::kPaper, ModelKind::kLagrange),
                          [](const auto& info) { return std::string(modelKindName(info.param)); });
@@ -321,6 +350,38 @@ TEST(SwingTrig, TheMemoKeysOnTheAnglesBitsAndEqualsLibm) {
     EXPECT_EQ(bits(t.cb), bits(std::cos(q[kBeta]))) << i;
     EXPECT_EQ(bits(c2.c2a), bits(std::cos(2.0 * q[kAlpha]))) << i;
     EXPECT_EQ(bits(c2.c2b), bits(std::cos(2.0 * q[kBeta]))) << i;
+  }
+}
+
+// Below 2^-27 swingTrig and doubleAngleCos do not call libm (sin x = x, cos x = 1): the same
+// bits as libm's on both sides of the threshold, subnormals and zeros of either sign
+// included. Through volatile pointers, so that GCC cannot fold or fuse the calls.
+TEST(SwingTrig, TinyAnglesGiveLibmsBits) {
+  double (*volatile libm_sin)(double) = std::sin;
+  double (*volatile libm_cos)(double) = std::cos;
+  std::vector<double> angles = {0.0, -0.0, 4.9e-324, 1e-300, 1e-9, 7.45e-9, 1e-8};
+  for (double t : {0x1p-27, 0x1p-28}) {  // the thresholds of the angle and of 2 x angle
+    double below = t, above = t;
+    for (int k = 0; k < 1000; ++k) {
+      angles.push_back(below = std::nextafter(below, 0.0));
+      angles.push_back(above = std::nextafter(above, 1.0));
+    }
+  }
+  std::mt19937_64 rng(22);
+  std::uniform_real_distribution<double> exponent(-1074.0, -20.0);
+  for (int k = 0; k < 200000; ++k) angles.push_back(std::exp2(exponent(rng)));
+  for (std::size_t i = 0; i < angles.size(); ++i) {
+    const double a = i % 2 ? -angles[i] : angles[i];
+    const double b = angles[angles.size() - 1 - i];
+    const Vec4 q(0.1, 0.2, a, b);
+    const SwingTrig t = swingTrig(q);
+    const DoubleAngleCos c2 = doubleAngleCos(q);
+    ASSERT_EQ(bits(t.sa), bits(libm_sin(a))) << a;
+    ASSERT_EQ(bits(t.ca), bits(libm_cos(a))) << a;
+    ASSERT_EQ(bits(t.sb), bits(libm_sin(b))) << b;
+    ASSERT_EQ(bits(t.cb), bits(libm_cos(b))) << b;
+    ASSERT_EQ(bits(c2.c2a), bits(libm_cos(2.0 * a))) << a;
+    ASSERT_EQ(bits(c2.c2b), bits(libm_cos(2.0 * b))) << b;
   }
 }
 
@@ -412,6 +473,37 @@ TEST(SolvePartialPivLu4, WithTheActuatedRowsHeldEqualsEigensOnTheWholeSystem) {
     const Vec4 b(0.0, 0.0, rhs[0], rhs[1]);
     ASSERT_TRUE(sameBits(solveWithActuatedRowsHeld(swing, rhs), a.partialPivLu().solve(b)))
         << "shape " << i % 7 << ", matrix\n"
+        << a << "\nb " << b.transpose();
+  }
+}
+
+// The same on the paper model's held system at its own magnitudes (|m20|, |m31| <= 1: the
+// inline path of solveWithActuatedRowsHeld), with zeros of either sign and non-finite values.
+TEST(SolvePartialPivLu4, WithTheActuatedRowsHeldOnThePaperPatternEqualsEigens) {
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), value(-10.0, 10.0);
+  std::uniform_int_distribution<int> pick(0, 11);
+  const double special[] = {0.0,
+                            -0.0,
+                            std::numeric_limits<double>::infinity(),
+                            std::numeric_limits<double>::quiet_NaN(),
+                            1e-300,
+                            1e300};
+  auto maybe = [&](double v) {
+    const int k = pick(rng);
+    return k < static_cast<int>(std::size(special)) && k % 2 ? special[k] : v;
+  };
+  for (int i = 0; i < 700000; ++i) {
+    Eigen::Matrix<double, 2, 4> swing;
+    swing << maybe(unit(rng)), 0.0, maybe(value(rng)), 0.0,  //
+        0.0, maybe(unit(rng)), 0.0, maybe(value(rng));
+    const Vec2 rhs(maybe(value(rng)), maybe(value(rng)));
+    Mat4 a = Mat4::Zero();
+    a(0, 0) = a(1, 1) = 1.0;
+    a.bottomRows<2>() = swing;
+    const Vec4 b(0.0, 0.0, rhs[0], rhs[1]);
+    ASSERT_TRUE(sameBits(solveWithActuatedRowsHeld(swing, rhs), a.partialPivLu().solve(b)))
+        << "matrix\n"
         << a << "\nb " << b.transpose();
   }
 }
