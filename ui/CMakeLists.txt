@@ -37,6 +37,8 @@ add_library(cranelab_ui STATIC
   plots/plot_export.cpp
   plots/plot_view_state.cpp
   plots/qt_charts_time_plot.cpp
+  plots/series_layer.cpp
+  plots/tick_grid.cpp
   plots/shortcut_priority.cpp
   plots/signal_history.cpp
   plots/sliding_mode_trace.cpp

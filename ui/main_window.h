@@ -46,8 +46,9 @@ struct MainWindowOptions {
   /// `cranelab gui --backend`: a backend URI ("sim", "serial:PATH") to connect to at start,
   /// over what the settings say; empty: as last time.
   QString start_backend;
-  int frame_interval_ms =
-      24;  ///< drain + redraw timer (~40 Hz: >= 30 fps and < 60 % of a core with software GL)
+  /// The drain + redraw timer: 16 ms, 60 Hz (docs/gui.md: ~60 fps at ~40 % of a core with
+  /// software GL).
+  int frame_interval_ms = 16;
   /// The crane the runtime runs (`cranelab gui --params`): the 3D view draws its cable length
   /// and the stability indicator analyses it, so neither shows another crane than the
   /// session's simulator and controller.

@@ -21,6 +21,7 @@
 #include "gui/preset_io.h"
 #include "main_window.h"
 #include "output/atomic_file.h"
+#include "panels/replay_bar.h"
 #include "recording/replay_loader.h"
 #include "session/runtime_session.h"
 #include "signals/stop_signals.h"
@@ -41,7 +42,7 @@ struct GuiOptions {
   bool no_settings = false;
   bool no_3d = false;
   int loop_priority = 50;
-  int frame_ms = 24;
+  int frame_ms = 16;
   double ab_blocks_s = 0;       ///< from --stats-after on, alternate drawing / not (benchmark)
   std::string backend_uri;      ///< empty: as last time
   std::string params_path;      ///< --params; empty: the built-in parameter set
@@ -49,6 +50,7 @@ struct GuiOptions {
   std::string experiment_path;  ///< --experiment: loaded into the Experiment panel
   double run_experiment_after_s = -1;        ///< press the panel's Run after this long
   std::vector<std::string> open_recordings;  ///< --open: the first replayed, the rest overlaid
+  bool play = false;                         ///< --play: the replay plays from the start
 };
 
 /// Saves the screenshot; false, with a message naming the file, if it cannot be written.
@@ -94,7 +96,7 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
       [&](const std::string& f, const std::string& v) {
         o.loop_priority = static_cast<int>(cli::parseNumber(f, v, 0, 99, "an integer in [0, 99]"));
       });
-  ap.option("--frame-ms", "N", "redraw interval of plots and 3D view, [10, 100] ms (default 24)",
+  ap.option("--frame-ms", "N", "redraw interval of plots and 3D view, [10, 100] ms (default 16)",
             [&](const std::string& f, const std::string& v) {
               o.frame_ms =
                   static_cast<int>(cli::parseNumber(f, v, 10, 100, "milliseconds in [10, 100]"));
@@ -130,6 +132,8 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
             [&](const std::string& f, const std::string& v) {
               o.open_recordings.push_back(cli::parsePath(f, v));
             });
+  ap.flag("--play", "with --open: play the replay at once (1x; demos and benchmarks)",
+          [&] { o.play = true; });
   ap.flag("--no-3d", "no 3D view (remote desktops without OpenGL; benchmarks)",
           [&] { o.no_3d = true; });
   ap.flag("--help", "show this help", [&] { throw cli::UsageError{ap.usage()}; });
@@ -161,6 +165,7 @@ GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
   }
   if (o.run_experiment_after_s >= 0 && o.experiment_path.empty())
     throw cli::UsageError{"--run-experiment-after needs --experiment FILE"};
+  if (o.play && o.open_recordings.empty()) throw cli::UsageError{"--play needs --open FILE.csv"};
   return o;
 }
 }  // namespace
@@ -218,6 +223,7 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
       if (!window.openRecording(QString::fromStdString(o.open_recordings.front()))) return;
       for (std::size_t i = 1; i < o.open_recordings.size(); ++i)
         window.overlayRecording(QString::fromStdString(o.open_recordings[i]));
+      if (o.play) window.replayBar()->setPlaying(true);
     });
   if (o.run_experiment_after_s >= 0)
     QTimer::singleShot(static_cast<int>(o.run_experiment_after_s * 1000), &window,

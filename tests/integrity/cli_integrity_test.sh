@@ -188,6 +188,7 @@ timeout 30 "$bin" --no-3d --no-settings --quit-after 1 >/dev/null 2>"$work/err" 
 timeout 10 "$bin" gui --help >"$work/out" 2>&1 && grep -q "usage: cranelab gui" "$work/out" && ok ||
   bad "gui --help: $(cat "$work/out")"
 expect 2 "--screenshot needs --quit-after" gui --no-3d --no-settings --screenshot "$work/s.png"
+expect 2 "--play needs --open FILE.csv" gui --no-3d --no-settings --play
 expect 2 "--screenshot: cannot write '$work/missing/s.png': No such file or directory" \
   gui --no-3d --no-settings --quit-after 1 --screenshot "$work/missing/s.png"
 

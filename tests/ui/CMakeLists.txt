@@ -1,4 +1,4 @@
-find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
+find_package(Qt6 REQUIRED COMPONENTS Test Widgets Svg)
 
 add_executable(ui_widgets_test widgets_test.cpp)
 target_link_libraries(ui_widgets_test PRIVATE cranelab_app Qt6::Test GTest::gtest)
@@ -32,8 +32,8 @@ set_tests_properties(ui.window_fits_a_laptop_screen PROPERTIES LABELS "ui;gl" TI
 
 # The live plots offscreen: history, gestures, readout, ticks, stale samples, exports (the
 # rendered panel, paused, zoomed, with the cursor readout, lands in this build folder).
-add_executable(ui_plots_test plots_test.cpp)
-target_link_libraries(ui_plots_test PRIVATE cranelab_ui Qt6::Test GTest::gtest)
+add_executable(ui_plots_test plots_test.cpp plot_layers_test.cpp)
+target_link_libraries(ui_plots_test PRIVATE cranelab_ui Qt6::Svg Qt6::Test GTest::gtest)
 target_compile_definitions(ui_plots_test PRIVATE CRANELAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(ui_plots_test DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

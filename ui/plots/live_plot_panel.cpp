@@ -126,6 +126,9 @@ LivePlotPanel::LivePlotPanel(QWidget* parent) : QWidget(parent), state_(4), show
         for (int i = 0; i < kMaxOverlays; ++i) {
           k[i] = plot->addSeries(QString::fromUtf8(s.name), overlayColor(i), false);
           plot->setSeriesVisible(k[i], false);
+          // As the ghost's below: the legend's column holds the main signals only; the replay
+          // bar names the runs, each in its colour.
+          plot->setSeriesInLegend(k[i], false);
         }
       overlay_ids.push_back(k);
     }
@@ -520,8 +523,8 @@ int LivePlotPanel::addOverlay(const QString& name, const std::vector<TelemetrySa
   for (int p = 0; p < plotCount(); ++p)
     for (std::size_t s = 0; s < specs_[p].series.size(); ++s)
       if (const int id = overlay_series_[p][s][k]; id >= 0) {
-        // Short, for the legend's narrow column: the signal and the run's number (the main
-        // run is 1); the replay bar names the runs by number.
+        // The signal and the run's number (the main run is 1), as the replay bar numbers the
+        // runs (not in the legend: see above).
         plots_[p]->setSeriesName(id, specs_[p].series[s].name + " " + QString::number(k + 2));
         plots_[p]->setSeriesVisible(id, true);
       }

@@ -1,18 +1,24 @@
-// Qt Charts implementation of TimePlot. Raster rendering without antialiasing: with
-// min/max decimation it holds frame rate (stack notes: 3 000 points per series at 30 Hz).
+// Qt Charts implementation of TimePlot. Qt Charts draws the title and the legend, and lays
+// out the plot area inside fixed margins; everything that moves with the data is drawn here,
+// cheaply, because a live plot moves it every frame:
+// - the lines, by a SeriesLayer (series_layer.h: a QLineSeries strokes its whole line anew on
+//   every change); each series keeps an empty QLineSeries for its legend marker;
+// - the grid and the axis lines, by a TickGrid (one drawLines call);
+// - the tick labels and the axis titles, as simple text items (Qt Charts lays out each label
+//   as a rich-text document).
 //
 // Stacked plots sharing one time axis must put a given time at the same x in every plot
-// (the cursor line runs through all of them), but Qt Charts moves a plot's left edge with
-// the width of its value labels. So the value axis' labels and title are drawn here, in a
-// margin of fixed width, and Qt Charts draws only its line and grid. (A fixed plot area,
-// QChart::setPlotArea, is no way out: Qt Charts then lays the axes out around the
-// automatic area, not the fixed one.)
+// (the cursor line runs through all of them). With the value labels in a margin of fixed
+// width, every plot of the same width has the same plot area, whatever its labels. (Qt
+// Charts' own axes move a plot's left edge with the width of their labels, and a fixed plot
+// area, QChart::setPlotArea, lays the axes out around the automatic area, not the fixed one.)
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include <QChart>
 #include <QChartView>
+#include <QFontMetricsF>
 #include <QGraphicsLayout>
 #include <QGraphicsLineItem>
 #include <QGraphicsRectItem>
@@ -30,15 +36,18 @@
 
 #include "plots/line_pieces.h"
 #include "plots/nice_ticks.h"
+#include "plots/series_layer.h"
+#include "plots/tick_grid.h"
 #include "plots/time_plot.h"
 
 namespace cranelab::ui {
 namespace {
 
-constexpr int kMaxPieces = 16;      ///< line pieces per series (gaps + 1)
+constexpr int kMaxPieces = 16;      ///< line pieces per series (gaps + 1) at most
 constexpr int kMargin = 4;          ///< around the chart's content
 constexpr int kLeftInset = 60;      ///< the value labels and title drawn here
 constexpr double kRightInset = 80;  ///< the legend
+constexpr int kLabelGap = 3;        ///< between the plot area and the time labels
 constexpr int kDragThreshold = 5;   ///< pixels before a press becomes a zoom drag
 constexpr int kFlatDrag = 10;       ///< a drag lower than this zooms the time axis only
 // Qt Charts' own z-values (ChartPresenter): plot area 0, grid 2, axes 3, series 4,
@@ -87,7 +96,6 @@ class QtChartsTimePlot final : public TimePlot {
   void setTimeRange(double t_begin, double t_end) override;
   void setValueRange(double low, double high) override;
   void setValueLabel(const QString& label) override {
-    value_axis_->setTitleText(label);
     value_title_->setText(label);
     placeValueLabels();
   }
@@ -132,30 +140,42 @@ class QtChartsTimePlot final : public TimePlot {
     QString name;
     bool visible = true;
     bool in_legend = true;
-    std::vector<QLineSeries*> pieces;  ///< piece 0 carries the legend marker
-    std::vector<int> sizes;            ///< points last given to each piece
+    QLineSeries* legend_entry = nullptr;  ///< no points: only its legend marker shows
   };
-  QLineSeries* addPiece(Series& s);
+  void mapLines();
   QPointF toChart(double t, double v) const {
     const QRectF a = plotArea();
     return {a.left() + (t - t0_) / (t1_ - t0_) * a.width(),
             a.top() + (v1_ - v) / (v1_ - v0_) * a.height()};
   }
-  static void applyRange(QValueAxis* axis, double low, double high, double step, double* shown_step,
+  static void applyRange(double low, double high, double step, double* shown_step,
                          double* shown_low, double* shown_high);
+  QGraphicsSimpleTextItem* newLabel(const QFont& font, const QBrush& brush);
+  /// One label of `pool` per tick, with the step's decimals (more made as needed, the rest
+  /// hidden), each placed by `place(label, tick)`.
+  template <typename Place>
+  void showTickLabels(std::vector<QGraphicsSimpleTextItem*>& pool, const std::vector<double>& ticks,
+                      int decimals, Place place);
+  void placeTimeLabels();
+  void placeGrid();
+  void updateMargins();
   void placeOverlays();
   void placeCursor();
   void placeValueLabels();
 
   QChart* chart_;
-  QValueAxis* time_axis_;
-  QValueAxis* value_axis_;
   PlotView* view_;
+  SeriesLayer* lines_;
+  TickGrid* grid_;
+  QFont label_font_;
+  QBrush label_brush_;
   std::vector<Series> series_;
   double t0_ = 0, t1_ = 1, v0_ = 0, v1_ = 1;
   double time_step_ = 0, value_step_ = 0;
   std::vector<QGraphicsSimpleTextItem*> value_labels_;
+  std::vector<QGraphicsSimpleTextItem*> time_labels_;
   QGraphicsSimpleTextItem* value_title_;
+  QGraphicsSimpleTextItem* time_title_;
   std::vector<TimeInterval> intervals_;
   std::vector<QGraphicsRectItem*> bands_;
   QGraphicsLineItem* cursor_line_;
@@ -283,7 +303,6 @@ void PlotView::leaveEvent(QEvent* e) {
 QtChartsTimePlot::QtChartsTimePlot(const QString& title, const QString& value_label) {
   chart_ = new QChart;
   chart_->setTitle(title);
-  chart_->setMargins(QMargins(kLeftInset, kMargin, static_cast<int>(kRightInset), kMargin));
   chart_->layout()->setContentsMargins(0, 0, 0, 0);  // the white background fills the view
   chart_->setBackgroundRoundness(0);
   chart_->setAnimationOptions(QChart::NoAnimation);
@@ -296,23 +315,25 @@ QtChartsTimePlot::QtChartsTimePlot(const QString& title, const QString& value_la
   legend->setMarkerShape(QLegend::MarkerShapeFromSeries);
   legend->detachFromChart();  // placed in the right inset by relayout()
   legend->setBackgroundVisible(false);
-  time_axis_ = new QValueAxis;
-  time_axis_->setTitleText("t (s)");
-  value_axis_ = new QValueAxis;
-  value_axis_->setTitleText(value_label);
-  for (QValueAxis* axis : {time_axis_, value_axis_}) {
-    axis->setTickType(QValueAxis::TicksDynamic);
-    axis->setMinorTickCount(0);
-  }
-  chart_->addAxis(time_axis_, Qt::AlignBottom);
-  chart_->addAxis(value_axis_, Qt::AlignLeft);
-  value_axis_->setLabelsVisible(false);  // drawn by placeValueLabels(), see above
-  value_axis_->setTitleVisible(false);
-  value_title_ = new QGraphicsSimpleTextItem(value_label, chart_);
-  value_title_->setFont(value_axis_->titleFont());
-  value_title_->setBrush(value_axis_->titleBrush());
+  // The theme's axis look, for the grid, frame, labels and titles drawn here (see above).
+  auto* themed = new QValueAxis;
+  chart_->addAxis(themed, Qt::AlignBottom);
+  label_font_ = themed->labelsFont();
+  label_brush_ = themed->labelsBrush();
+  value_title_ = newLabel(themed->titleFont(), themed->titleBrush());
+  value_title_->setText(value_label);
   value_title_->setRotation(-90);
+  time_title_ = newLabel(themed->titleFont(), themed->titleBrush());
+  time_title_->setText(QStringLiteral("t (s)"));
+  QPen grid_pen = themed->gridLinePen(), axis_pen = themed->linePen();
+  grid_pen.setCosmetic(true);
+  axis_pen.setCosmetic(true);
+  grid_ = new TickGrid(chart_, grid_pen, axis_pen);
+  chart_->removeAxis(themed);
+  delete themed;
+  updateMargins();
 
+  lines_ = new SeriesLayer(chart_);
   cursor_line_ = new QGraphicsLineItem(chart_);
   cursor_line_->setPen(QPen(QColor(40, 40, 40, 200), 1.0, Qt::SolidLine));
   cursor_line_->setZValue(kCursorZ);
@@ -329,24 +350,13 @@ QtChartsTimePlot::QtChartsTimePlot(const QString& title, const QString& value_la
 
   QObject::connect(chart_, &QChart::plotAreaChanged, this, [this] { relayout(); });
   view_ = new PlotView(chart_, this);
+  // The view paints the white behind the chart: Qt Charts' background item fills the whole
+  // chart through the path rasterizer on every frame (7 % of the GUI thread, perf).
+  chart_->setBackgroundVisible(false);
+  view_->setBackgroundBrush(Qt::white);
   view_->setMinimumHeight(140);
   setTimeRange(0, 1);
   setValueRange(-1, 1);
-}
-
-QLineSeries* QtChartsTimePlot::addPiece(Series& s) {
-  auto* piece = new QLineSeries;
-  piece->setName(s.name);
-  chart_->addSeries(piece);
-  piece->setPen(s.pen);  // after addSeries: the theme decorates a series it is given
-  piece->attachAxis(time_axis_);
-  piece->attachAxis(value_axis_);
-  piece->setVisible(s.visible);
-  if (!s.pieces.empty())  // only the first piece stands for the series in the legend
-    for (QLegendMarker* m : chart_->legend()->markers(piece)) m->setVisible(false);
-  s.pieces.push_back(piece);
-  s.sizes.push_back(0);
-  return piece;
 }
 
 int QtChartsTimePlot::addSeries(const QString& name, const QColor& color, bool dashed) {
@@ -354,68 +364,52 @@ int QtChartsTimePlot::addSeries(const QString& name, const QColor& color, bool d
   s.name = name;
   s.pen = QPen(color, 1.5);
   if (dashed) s.pen.setDashPattern({4.0, 3.0});  // short enough to show in a legend marker
+  s.legend_entry = new QLineSeries;
+  s.legend_entry->setName(name);
+  chart_->addSeries(s.legend_entry);
+  s.legend_entry->setPen(s.pen);  // after addSeries: the theme decorates a series it is given
+  lines_->addSeries(s.pen);
   series_.push_back(std::move(s));
-  addPiece(series_.back());
   return static_cast<int>(series_.size()) - 1;
 }
 
 void QtChartsTimePlot::setSeriesData(int series, const QVector<QPointF>& points) {
-  Series& s = series_[series];
-  const std::vector<QVector<QPointF>> runs = splitAtGaps(points, kMaxPieces);
-  while (s.pieces.size() < runs.size()) addPiece(s);
-  for (std::size_t k = 0; k < s.pieces.size(); ++k) {
-    const int n = k < runs.size() ? static_cast<int>(runs[k].size()) : 0;
-    if (n == 0 && s.sizes[k] == 0) continue;  // an unused piece stays untouched
-    s.pieces[k]->replace(k < runs.size() ? runs[k] : QList<QPointF>{});  // one repaint
-    s.sizes[k] = n;
-  }
+  lines_->setPieces(series, splitAtGaps(points, kMaxPieces));
 }
 
 int QtChartsTimePlot::seriesPieces(int series) const {
-  const Series& s = series_[series];
-  return static_cast<int>(
-      std::count_if(s.sizes.begin(), s.sizes.end(), [](int n) { return n > 0; }));
+  return lines_->pieceCount(series);
 }
 
 void QtChartsTimePlot::setSeriesVisible(int series, bool visible) {
   series_[series].visible = visible;
-  for (QLineSeries* p : series_[series].pieces) p->setVisible(visible);
+  series_[series].legend_entry->setVisible(visible);
+  lines_->setSeriesVisible(series, visible);
   if (!series_[series].in_legend) setSeriesInLegend(series, false);  // showing shows its marker
 }
 
 void QtChartsTimePlot::setSeriesInLegend(int series, bool in_legend) {
   Series& s = series_[series];
   s.in_legend = in_legend;
-  if (s.pieces.empty()) return;
-  for (QLegendMarker* m : chart_->legend()->markers(s.pieces.front()))
+  for (QLegendMarker* m : chart_->legend()->markers(s.legend_entry))
     m->setVisible(in_legend && s.visible);
 }
 
 void QtChartsTimePlot::setSeriesName(int series, const QString& name) {
   series_[series].name = name;
-  for (QLineSeries* p : series_[series].pieces) p->setName(name);
+  series_[series].legend_entry->setName(name);
 }
 
-void QtChartsTimePlot::applyRange(QValueAxis* axis, double low, double high, double step,
-                                  double* shown_step, double* shown_low, double* shown_high) {
-  // Qt Charts places the ticks at anchor + k * interval by adding the interval up from
-  // the first tick; a rounding error then prints the tick at zero as "-0.0". An anchor a
-  // millionth of a step above zero keeps that sum positive; the range grows by twice as
-  // much so that the ticks at its ends stay inside it. Neither shows.
+void QtChartsTimePlot::mapLines() {
+  lines_->setMapping(plotArea(), t0_, t1_, v0_, v1_);
+}
+
+void QtChartsTimePlot::applyRange(double low, double high, double step, double* shown_step,
+                                  double* shown_low, double* shown_high) {
+  // The range grows by a millionth of a step at each end, so that a tick at an end of the
+  // range stays inside it whatever the rounding of k * step.
   const double eps = 1e-6 * step;
-  const bool finer = step < *shown_step;
-  const auto apply_ticks = [&] {
-    if (step == *shown_step) return;
-    axis->setTickAnchor(eps);
-    axis->setTickInterval(step);
-    axis->setLabelFormat(QStringLiteral("%.%1f").arg(stepDecimals(step)));
-    *shown_step = step;
-  };
-  // Change the ticks and the range in the order that never asks for thousands of ticks
-  // in between (a small interval over the old, wide range).
-  if (!finer) apply_ticks();
-  axis->setRange(low - 2 * eps, high + 2 * eps);
-  if (finer) apply_ticks();
+  *shown_step = step;
   *shown_low = low - 2 * eps;
   *shown_high = high + 2 * eps;
 }
@@ -423,8 +417,9 @@ void QtChartsTimePlot::applyRange(QValueAxis* axis, double low, double high, dou
 void QtChartsTimePlot::setTimeRange(double t_begin, double t_end) {
   if (!(t_end > t_begin)) t_end = t_begin + 1e-3;
   const int intervals = std::clamp(static_cast<int>(plotArea().width() / 90), 2, 12);
-  applyRange(time_axis_, t_begin, t_end, niceStep(t_end - t_begin, intervals), &time_step_, &t0_,
-             &t1_);
+  applyRange(t_begin, t_end, niceStep(t_end - t_begin, intervals), &time_step_, &t0_, &t1_);
+  mapLines();
+  placeTimeLabels();
   placeOverlays();
 }
 
@@ -432,39 +427,77 @@ void QtChartsTimePlot::setValueRange(double low, double high) {
   if (!(high > low)) high = low + 1e-9 * std::max(1.0, std::abs(low));
   const int intervals = std::clamp(static_cast<int>(plotArea().height() / 30), 2, 8);
   const double old_low = v0_, old_high = v1_;
-  applyRange(value_axis_, low, high, niceStep(high - low, intervals), &value_step_, &v0_, &v1_);
+  applyRange(low, high, niceStep(high - low, intervals), &value_step_, &v0_, &v1_);
+  mapLines();
   if (v0_ != old_low || v1_ != old_high) placeValueLabels();
   placeCursor();
 }
 
-void QtChartsTimePlot::placeValueLabels() {
-  // At the axis' ticks (multiples of the step; the grid lines), right-aligned to the plot
-  // area, with the step's decimals: distinct, and never "-0".
-  const QRectF area = plotArea();
-  const int decimals = stepDecimals(value_step_);
-  std::size_t used = 0;
-  if (value_step_ > 0.0 && (v1_ - v0_) / value_step_ < 50) {
-    for (double k = std::ceil(v0_ / value_step_); k * value_step_ <= v1_; k += 1.0) {
-      if (used == value_labels_.size()) {
-        auto* label = new QGraphicsSimpleTextItem(chart_);
-        label->setFont(value_axis_->labelsFont());
-        label->setBrush(value_axis_->labelsBrush());
-        value_labels_.push_back(label);
-      }
-      QGraphicsSimpleTextItem* label = value_labels_[used++];
-      label->setText(QString::number(k == 0.0 ? 0.0 : k * value_step_, 'f', decimals));
-      const QRectF r = label->boundingRect();
-      label->setPos(area.left() - 6 - r.width(), toChart(0, k * value_step_).y() - r.height() / 2);
-      label->show();
-    }
+QGraphicsSimpleTextItem* QtChartsTimePlot::newLabel(const QFont& font, const QBrush& brush) {
+  auto* label = new QGraphicsSimpleTextItem(chart_);
+  label->setFont(font);
+  label->setBrush(brush);
+  return label;
+}
+
+template <typename Place>
+void QtChartsTimePlot::showTickLabels(std::vector<QGraphicsSimpleTextItem*>& pool,
+                                      const std::vector<double>& ticks, int decimals, Place place) {
+  while (pool.size() < ticks.size()) pool.push_back(newLabel(label_font_, label_brush_));
+  for (std::size_t k = 0; k < pool.size(); ++k) {
+    pool[k]->setVisible(k < ticks.size());
+    if (k >= ticks.size()) continue;
+    pool[k]->setText(QString::number(ticks[k], 'f', decimals));
+    place(pool[k], ticks[k]);
   }
-  for (std::size_t k = used; k < value_labels_.size(); ++k) value_labels_[k]->hide();
+}
+
+void QtChartsTimePlot::placeValueLabels() {
+  // At the ticks (multiples of the step; the grid lines), right-aligned to the plot area,
+  // with the step's decimals: distinct, and never "-0".
+  const QRectF area = plotArea();
+  showTickLabels(value_labels_, tickValues(v0_, v1_, value_step_), stepDecimals(value_step_),
+                 [&](QGraphicsSimpleTextItem* label, double v) {
+                   const QRectF r = label->boundingRect();
+                   label->setPos(area.left() - 6 - r.width(), toChart(0, v).y() - r.height() / 2);
+                 });
   const QRectF t = value_title_->boundingRect();
   value_title_->setPos(kMargin, area.center().y() + t.width() / 2);
+  placeGrid();
+}
+
+void QtChartsTimePlot::placeTimeLabels() {
+  // Centred under their grid lines, with the step's decimals; the title under them.
+  const QRectF area = plotArea();
+  showTickLabels(time_labels_, tickValues(t0_, t1_, time_step_), stepDecimals(time_step_),
+                 [&](QGraphicsSimpleTextItem* label, double t) {
+                   label->setPos(toChart(t, 0).x() - label->boundingRect().width() / 2,
+                                 area.bottom() + kLabelGap);
+                 });
+  const QRectF t = time_title_->boundingRect();
+  time_title_->setPos(area.center().x() - t.width() / 2,
+                      area.bottom() + kLabelGap + QFontMetricsF(label_font_).height());
+  placeGrid();
+}
+
+void QtChartsTimePlot::placeGrid() {
+  std::vector<double> xs, ys;
+  for (const double t : tickValues(t0_, t1_, time_step_)) xs.push_back(toChart(t, 0).x());
+  for (const double v : tickValues(v0_, v1_, value_step_)) ys.push_back(toChart(0, v).y());
+  grid_->setLines(plotArea(), std::move(xs), std::move(ys));
+}
+
+void QtChartsTimePlot::updateMargins() {
+  // Room under the plot area for the time labels, and for the title where it is shown.
+  double bottom = kMargin + kLabelGap + QFontMetricsF(label_font_).height();
+  if (time_title_->isVisible()) bottom += time_title_->boundingRect().height();
+  chart_->setMargins(QMargins(kLeftInset, kMargin, static_cast<int>(kRightInset),
+                              static_cast<int>(std::ceil(bottom))));
 }
 
 void QtChartsTimePlot::setTimeTitleVisible(bool visible) {
-  time_axis_->setTitleVisible(visible);
+  time_title_->setVisible(visible);
+  updateMargins();
 }
 
 void QtChartsTimePlot::relayout() {
@@ -474,7 +507,9 @@ void QtChartsTimePlot::relayout() {
   chart_->legend()->setGeometry(
       QRectF(area.right() + 8, area.top(), kRightInset - 10, std::min(area.height(), 70.0)));
   chart_->legend()->update();
+  mapLines();
   placeValueLabels();
+  placeTimeLabels();
   placeOverlays();
 }
 
@@ -561,30 +596,10 @@ void QtChartsTimePlot::placeCursor() {
 }
 
 QStringList QtChartsTimePlot::tickLabels(Qt::Orientation axis) const {
-  if (axis == Qt::Vertical) {  // ours, bottom to top
-    QStringList out;
-    for (const QGraphicsSimpleTextItem* label : value_labels_)
-      if (label->isVisible()) out << label->text();
-    return out;
-  }
-  // The time axis' label items, found by where they sit under the plot area.
-  const QRectF area = plotArea();
-  const QString title = time_axis_->titleText();
-  std::vector<std::pair<double, QString>> found;
-  for (QGraphicsItem* item : chart_->scene()->items()) {
-    auto* text = dynamic_cast<QGraphicsTextItem*>(item);
-    if (!text || !text->isVisible() || text == cursor_text_) continue;
-    const QString s = text->toPlainText();
-    if (s.isEmpty() || s == title || s == chart_->title()) continue;
-    const QPointF c = text->sceneBoundingRect().center();
-    if (c.y() > area.bottom() && c.y() < area.bottom() + 24 && c.x() >= area.left() - 30 &&
-        c.x() <= area.right() + 30)
-      found.emplace_back(c.x(), s);
-  }
-  std::sort(found.begin(), found.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
+  // Vertical: bottom to top; horizontal: left to right (the order they are placed in).
   QStringList out;
-  for (const auto& f : found) out << f.second;
+  for (const QGraphicsSimpleTextItem* label : axis == Qt::Vertical ? value_labels_ : time_labels_)
+    if (label->isVisible()) out << label->text();
   return out;
 }
 

@@ -34,6 +34,11 @@ constexpr float kMastHalf = 0.04f;
 constexpr float kMastTop = kRail - 0.03f;  // the slewing ring sits between mast and jib
 constexpr float kChord = 0.005f;
 constexpr float kLacing = 0.003f;
+// Sides of the lattice's tubes: a lacing member is 1–3 px wide at the default camera, where 6
+// sides look round; they are most of the scene's triangles, and llvmpipe shades and bins
+// every vertex on the GUI thread.
+constexpr int kChordSides = 8;
+constexpr int kLacingSides = 6;
 constexpr float kJibHalfWidth = 0.03f;
 constexpr float kJibBottom = kRail + 0.012f;  // the bottom chords are the trolley's rails
 constexpr float kJibTop = kRail + 0.085f;
@@ -241,7 +246,7 @@ void addMast(MeshBuilder& mesh) {
   const float h = kMastHalf;
   const osg::Vec3 corners[4] = {{h, h, 0}, {-h, h, 0}, {-h, -h, 0}, {h, -h, 0}};
   const osg::Vec3 bottom(0, 0, kBaseTop), top(0, 0, kMastTop);
-  for (const auto& c : corners) mesh.addTube(c + bottom, c + top, kChord);
+  for (const auto& c : corners) mesh.addTube(c + bottom, c + top, kChord, false, kChordSides);
   const int panels = static_cast<int>(std::lround((kMastTop - kBaseTop) / 0.1f));
   const float step = (kMastTop - kBaseTop) / static_cast<float>(panels);
   for (int i = 0; i < panels; ++i) {
@@ -250,11 +255,11 @@ void addMast(MeshBuilder& mesh) {
     for (int f = 0; f < 4; ++f) {
       const osg::Vec3& a = corners[f];
       const osg::Vec3& b = corners[(f + 1) % 4];
-      mesh.addTube(a + z1, b + z1, kLacing);
+      mesh.addTube(a + z1, b + z1, kLacing, false, kLacingSides);
       if (i % 2 == 0) {
-        mesh.addTube(a + z0, b + z1, kLacing);
+        mesh.addTube(a + z0, b + z1, kLacing, false, kLacingSides);
       } else {
-        mesh.addTube(b + z0, a + z1, kLacing);
+        mesh.addTube(b + z0, a + z1, kLacing, false, kLacingSides);
       }
     }
   }
@@ -274,33 +279,35 @@ void addJib(MeshBuilder& mesh) {
   const osg::Vec3 along(1, 0, 0);
   const int panels = static_cast<int>(std::lround((kJibTip - kJibStart) / kPanel));
   const auto at = [&](float r) { return along * r; };
-  mesh.addTube(left + at(kJibStart), left + at(kJibTip), kChord);
-  mesh.addTube(right + at(kJibStart), right + at(kJibTip), kChord);
+  mesh.addTube(left + at(kJibStart), left + at(kJibTip), kChord, false, kChordSides);
+  mesh.addTube(right + at(kJibStart), right + at(kJibTip), kChord, false, kChordSides);
   const osg::Vec3 top(0, 0, kJibTop);
   const float half = kPanel / 2;
-  mesh.addTube(top + at(kJibStart + half), top + at(kJibTip - half), kChord);
+  mesh.addTube(top + at(kJibStart + half), top + at(kJibTip - half), kChord, false, kChordSides);
   for (int i = 0; i < panels; ++i) {
     const float r0 = kJibStart + kPanel * static_cast<float>(i);
     const float r1 = r0 + kPanel;
     for (const auto& side : {left, right}) {
-      mesh.addTube(side + at(r0), top + at(r0 + half), kLacing);
-      mesh.addTube(top + at(r0 + half), side + at(r1), kLacing);
+      mesh.addTube(side + at(r0), top + at(r0 + half), kLacing, false, kLacingSides);
+      mesh.addTube(top + at(r0 + half), side + at(r1), kLacing, false, kLacingSides);
     }
-    mesh.addTube(left + at(r1), right + at(r1), kLacing);
+    mesh.addTube(left + at(r1), right + at(r1), kLacing, false, kLacingSides);
   }
-  mesh.addTube(left + at(kJibStart), right + at(kJibStart), kLacing);
+  mesh.addTube(left + at(kJibStart), right + at(kJibStart), kLacing, false, kLacingSides);
 }
 
 // A flat counter-jib with cross members, carrying the counterweight.
 void addCounterJib(MeshBuilder& mesh) {
   const osg::Vec3 left(0, kJibHalfWidth, kJibBottom), right(0, -kJibHalfWidth, kJibBottom);
   const osg::Vec3 along(1, 0, 0);
-  mesh.addTube(left + along * kJibStart, left + along * kCounterJibEnd, kChord);
-  mesh.addTube(right + along * kJibStart, right + along * kCounterJibEnd, kChord);
+  mesh.addTube(left + along * kJibStart, left + along * kCounterJibEnd, kChord, false, kChordSides);
+  mesh.addTube(right + along * kJibStart, right + along * kCounterJibEnd, kChord, false,
+               kChordSides);
   for (float r = kJibStart - kPanel; r > kCounterJibEnd; r -= kPanel) {
-    mesh.addTube(left + along * r, right + along * r, kLacing);
+    mesh.addTube(left + along * r, right + along * r, kLacing, false, kLacingSides);
   }
-  mesh.addTube(left + along * kCounterJibEnd, right + along * kCounterJibEnd, kLacing);
+  mesh.addTube(left + along * kCounterJibEnd, right + along * kCounterJibEnd, kLacing, false,
+               kLacingSides);
 }
 
 // The tower head: a four-legged pyramid above the slewing ring, the pendants' anchor.
@@ -309,7 +316,7 @@ void addTowerHead(MeshBuilder& mesh) {
   const float h = kJibHalfWidth;
   for (const auto& foot : {osg::Vec3(h, h, kJibBottom), osg::Vec3(-h, h, kJibBottom),
                            osg::Vec3(-h, -h, kJibBottom), osg::Vec3(h, -h, kJibBottom)}) {
-    mesh.addTube(foot, apex, kChord);
+    mesh.addTube(foot, apex, kChord, false, kChordSides);
   }
 }
 
