@@ -104,8 +104,12 @@ TEST(Replay, TheSliderAndPlayMoveTheClockAtTheChosenSpeed) {
   bar.setTime(0.0);
   bar.setSpeed(4.0);
   QTest::mouseClick(bar.playButton(), Qt::LeftButton);
+  // The button says what a click does next, with the style's icon (no font glyph needed).
+  EXPECT_EQ(bar.playButton()->text(), "Pause");
+  EXPECT_FALSE(bar.playButton()->icon().isNull());
   QTest::qWait(400);
   bar.setPlaying(false);
+  EXPECT_EQ(bar.playButton()->text(), "Play");
   // 0.4 s of wall time at 4x: 1.6 s of the recording (timers on a shared machine: +-0.6 s).
   EXPECT_NEAR(bar.time(), 1.6, 0.6);
   bar.setTime(2.9);

@@ -6,6 +6,7 @@
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QSlider>
+#include <QStyle>
 #include <QTimer>
 #include <algorithm>
 #include <cmath>
@@ -25,7 +26,7 @@ ReplayBar::ReplayBar(QWidget* parent) : QWidget(parent) {
   overlays_ = new QLabel;
   overlays_->setTextFormat(Qt::RichText);
   overlays_->setMaximumWidth(360);
-  play_ = new QPushButton(tr("▶ Play"));
+  play_ = new QPushButton(tr("Play"));
   play_->setCheckable(true);
   slider_ = new QSlider(Qt::Horizontal);
   slider_->setRange(0, kSliderSteps);
@@ -87,7 +88,9 @@ void ReplayBar::setPlaying(bool on) {
     const QSignalBlocker quiet(play_);
     play_->setChecked(on);
   }
-  play_->setText(on ? tr("⏸ Pause") : tr("▶ Play"));
+  // The style's media icons, not text glyphs: common fonts (DejaVu) have no ⏸.
+  play_->setIcon(style()->standardIcon(on ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+  play_->setText(on ? tr("Pause") : tr("Play"));
   if (on) {
     wall_.start();
     timer_->start();
