@@ -2,8 +2,12 @@
 
 #include <QThread>
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <mutex>
 #include <thread>
+
+#include <unistd.h>
 
 #include "protocol/encoder_scale.h"
 #include "protocol/frames.h"
@@ -144,9 +148,33 @@ HwResult SerialBackend::write(double, double, const ActuatorCommand& command) {
 void SerialBackend::queueCommand(const ActuatorCommand& command) {
   const QueuedCommand queued{command_sequence_++, protocol::dutyToWire(command.duty[0]),
                              protocol::dutyToWire(command.duty[1])};
+  if (writeDirectly(queued)) return;
   // A full ring means the port thread has not run for 64 ms: the command is
   // dropped (counted by the ring) and the device's watchdog takes over.
   if (shared_->commands.push(queued)) shared_->wakeup.signal();
+}
+
+bool SerialBackend::writeDirectly(const QueuedCommand& c) {
+  std::unique_lock<std::mutex> lock(shared_->direct_write_mutex, std::try_to_lock);
+  if (!lock.owns_lock() || shared_->direct_fd < 0) return false;
+  protocol::WireBuffer wire{};
+  const std::size_t n =
+      protocol::encodeFrame(protocol::CommandFrame{c.sequence, {c.duty_x, c.duty_theta}}, wire);
+  const ssize_t written = ::write(shared_->direct_fd, wire.data(), n);
+  if (written == static_cast<ssize_t>(n)) {
+    shared_->frames_sent.fetch_add(1, std::memory_order_relaxed);
+    shared_->commands_written_by_loop.fetch_add(1, std::memory_order_relaxed);
+    return true;
+  }
+  if (written >= 0 || errno == EAGAIN || errno == EWOULDBLOCK) {
+    // The OS's buffer is full: a device that does not read. The command is dropped (a part
+    // written is a corrupted frame the device's decoder discards) and its watchdog takes
+    // over, as with a full backlog on the port thread.
+    shared_->writes_would_block.fetch_add(1, std::memory_order_relaxed);
+    shared_->commands_dropped.fetch_add(1, std::memory_order_relaxed);
+    return true;
+  }
+  return false;  // an error: the port thread's write meets it too, and handles it
 }
 
 Vec4 SerialBackend::encoderResolution() const {
@@ -168,6 +196,10 @@ LinkCounters SerialBackend::counters() const {
 std::string SerialBackend::linkReason() const {
   std::lock_guard<std::mutex> lock(shared_->reason_mutex);
   return shared_->reason;
+}
+
+std::uint64_t SerialBackend::commandsWrittenByLoop() const {
+  return shared_->commands_written_by_loop.load(std::memory_order_relaxed);
 }
 
 std::uint64_t SerialBackend::commandsDropped() const {

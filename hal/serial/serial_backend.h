@@ -64,6 +64,10 @@ class SerialBackend final : public HardwareInterface {
   /// Any thread: commands never sent, because the queue to the port thread was full
   /// (it did not run for 64 ms) or the port did not drain its write backlog.
   std::uint64_t commandsDropped() const;
+  /// Any thread: commands the loop's thread wrote on the port itself, while connected
+  /// (the rest went through the port thread: before the handshake ended, or while it was
+  /// closing the port).
+  std::uint64_t commandsWrittenByLoop() const;
   /// Any thread: Fault frames from the device, and the code and detail of the last one.
   std::uint64_t faultsReceived() const;
   /// After more than this many seconds without a fresh sensor frame, read() is an error.
@@ -84,6 +88,10 @@ class SerialBackend final : public HardwareInterface {
   /// "serial port P: device fault WatchdogExpired (code 1, detail 41)": the last Fault frame.
   HwResult deviceFaultError() const;
   void queueCommand(const ActuatorCommand& command);
+  /// Writes the command on the port from this (the loop's) thread; false when the link
+  /// does not allow it now (not connected, the port thread closing it, an error): then the
+  /// port thread sends it.
+  bool writeDirectly(const QueuedCommand& command);
   void stopPortThread();
 
   SerialBackendConfig config_;

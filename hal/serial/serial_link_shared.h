@@ -36,7 +36,18 @@ struct SerialLinkShared {
   SpscRing<QueuedCommand> commands{64};  ///< loop -> port thread (64 ms of commands)
   WakeupEvent wakeup;                    ///< loop -> port thread: commands waiting
 
-  // Counters, written by the port thread only (relaxed: a snapshot need not be exact).
+  /// While connected: the port's file descriptor, on which the loop thread writes each
+  /// command itself, whole frames in one non-blocking write(2) (docs/serial-protocol.md 7.2:
+  /// handing them to the port thread's event loop added up to 1.6 ms under load); -1
+  /// otherwise. The port thread sets it after the handshake and clears it before it closes
+  /// the port, under the mutex; the loop only try_locks the mutex, and queues the command
+  /// for the port thread when it cannot take it (so it never waits, and never writes to a
+  /// closed or reused descriptor).
+  std::mutex direct_write_mutex;
+  int direct_fd = -1;  ///< guarded by direct_write_mutex
+
+  // Counters, written by the port thread only unless said (relaxed: a snapshot need not be
+  // exact).
   std::atomic<std::uint64_t> frames_received{0};
   std::atomic<std::uint64_t> frames_lost{0};
   std::atomic<std::uint64_t> frames_repeated{0};
@@ -46,8 +57,10 @@ struct SerialLinkShared {
   std::atomic<std::uint64_t> frames_unknown_type{0};
   /// Implausible sensor sequence jumps taken as a new base (protocol/link_statistics.h).
   std::atomic<std::uint64_t> frames_resynced{0};
-  std::atomic<std::uint64_t> frames_sent{0};
-  std::atomic<std::uint64_t> commands_dropped{0};  ///< write backlog full
+  std::atomic<std::uint64_t> frames_sent{0};  ///< by the port thread and, while connected, the loop
+  std::atomic<std::uint64_t> commands_dropped{0};  ///< write backlog full (or the loop's write)
+  /// Commands the loop thread wrote on the port itself (written by the loop).
+  std::atomic<std::uint64_t> commands_written_by_loop{0};
   /// Writes the OS refused for now (EAGAIN: its buffer full); kept in Qt's buffer.
   std::atomic<std::uint64_t> writes_would_block{0};
   /// Fault frames from the device. The last one's code and detail are stored in

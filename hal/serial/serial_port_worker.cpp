@@ -103,7 +103,7 @@ void SerialPortWorker::shutdown() {
     // now, not 50 ms later when its watchdog notices the silence.
     onWakeup();
     if (port_->bytesToWrite() > 0) port_->waitForBytesWritten(100);
-    port_->close();
+    closePort();
   }
   // Deleted here, on their own thread, rather than with this object wherever it dies.
   qDeleteAll(children());
@@ -192,6 +192,11 @@ void SerialPortWorker::onReconnectTimer() {
 
 void SerialPortWorker::onHeartbeatTimer() {
   if (shared_->state.load() != LinkState::kConnected) return;
+  // The loop's own command writes count as traffic too (they raise frames_sent).
+  const std::uint64_t sent = shared_->frames_sent.load(std::memory_order_relaxed);
+  const bool loop_sent = sent != sent_at_heartbeat_check_;
+  sent_at_heartbeat_check_ = sent;
+  if (loop_sent) since_sent_.start();
   if (since_sent_.isValid() && since_sent_.elapsed() < config_.heartbeat_interval_ms) return;
   send(protocol::HeartbeatFrame{heartbeat_sequence_++, monotonicMicroseconds()});
 }
@@ -224,7 +229,7 @@ void SerialPortWorker::onError(QSerialPort::SerialPortError error) {
                      error == QSerialPort::WriteError;
   if (!fatal || !port_->isOpen()) return;  // e.g. no DTR on a pty; repeats after close
   const std::string why = portErrorReason(error, errno_value);
-  port_->close();
+  closePort();
   port_->clearError();
   fail(why);
 }
@@ -286,6 +291,17 @@ void SerialPortWorker::onHelloAck(const protocol::HelloAckFrame& ack) {
   was_connected_ = true;
   at_sensor_ = decoder_.stats();  // silence and invalid data count from the handshake
   shared_->setState(LinkState::kConnected, "connected: " + deviceText(ack));
+  std::lock_guard<std::mutex> lock(shared_->direct_write_mutex);
+  shared_->direct_fd = static_cast<int>(port_->handle());
+}
+
+void SerialPortWorker::closePort() {
+  {
+    // First: the loop must not write to the descriptor once it is closed (and reused).
+    std::lock_guard<std::mutex> lock(shared_->direct_write_mutex);
+    shared_->direct_fd = -1;
+  }
+  port_->close();
 }
 
 void SerialPortWorker::onSensor(const protocol::SensorDataFrame& frame) {
@@ -327,7 +343,7 @@ std::string SerialPortWorker::portText() const {
 }
 
 void SerialPortWorker::fail(const std::string& reason) {
-  if (port_->isOpen()) port_->close();
+  if (port_->isOpen()) closePort();
   decoder_.reset();
   if (!was_connected_) {
     shared_->setState(LinkState::kFailed, reason);

@@ -60,6 +60,8 @@ class SerialPortWorker : public QObject {
   /// went away (pty master closed, USB device unplugged).
   std::string portErrorReason(QSerialPort::SerialPortError error, int errno_value) const;
   void publishCounters();
+  /// Closes the port, after taking the loop's direct writes away from it.
+  void closePort();
 
   std::shared_ptr<SerialLinkShared> shared_;
   SerialBackendConfig config_;
@@ -78,6 +80,7 @@ class SerialPortWorker : public QObject {
   QElapsedTimer handshake_clock_;
   QElapsedTimer since_sent_;
   std::uint32_t heartbeat_sequence_ = 0;
+  std::uint64_t sent_at_heartbeat_check_ = 0;  ///< frames_sent at the last heartbeat tick
 };
 
 }  // namespace cranelab

@@ -224,6 +224,9 @@ TEST(SerialBackend, HandshakeThenFramesFlowAndTheTrolleyMoves) {
   EXPECT_EQ(c.frames_repeated, 0u);
   EXPECT_GT(c.frames_sent, 500u);
   EXPECT_EQ(backend.commandsDropped(), 0u);
+  // Connected, the loop writes its commands itself (no hop through the port thread's event
+  // loop: docs/serial-protocol.md 7.2); none of them was lost on the way.
+  EXPECT_GE(backend.commandsWrittenByLoop(), steps.size() - 5);
 
   // Drives off: no more commands, so the device's watchdog zeroes the PWM.
   ASSERT_TRUE(backend.deactivate().ok());
@@ -368,6 +371,11 @@ TEST(SerialBackend, AKilledDeviceIsReportedAsAHangUp) {
   EXPECT_EQ(steps.back().result.reason,
             "serial port " + emulator.ptyPath() + ": device closed (hang-up)");
   EXPECT_EQ(backend.linkState(), LinkState::kLost);
+  // The port is closed: the loop no longer writes to its descriptor (which the OS may give
+  // to another file).
+  const std::uint64_t written = backend.commandsWrittenByLoop();
+  runLoop(backend, 0.2, never);
+  EXPECT_EQ(backend.commandsWrittenByLoop(), written);
 }
 
 TEST(SerialBackend, ReconnectsWhenTheDeviceComesBack) {
