@@ -111,6 +111,27 @@ TEST(SeriesLayer, AVectorFileGetsOneStrokePerPieceInTheSeriesPen) {
   EXPECT_TRUE(text.contains("stroke-dasharray")) << "dashed";
 }
 
+TEST(SeriesLayer, AnImageDrawnAtTwiceTheSizeGetsTheLineAtTwiceTheWidth) {
+  LayerScene s;
+  const int red = s.layer->addSeries(QPen(Qt::red, 1.5));
+  s.layer->setPieces(red, {{{0.0, 0.5}, {10.0, 0.5}}});
+  QImage image(460, 260, QImage::Format_RGB32);  // a PNG export at scale 2
+  image.fill(Qt::white);
+  {
+    QPainter painter(&image);
+    s.scene.render(&painter, QRectF(0, 0, 460, 260), QRectF(0, 0, 230, 130));
+  }
+  const std::vector<int> rows = redRows(image, 100);  // the 1.5 px pen, scaled: ~3 px
+  ASSERT_FALSE(rows.empty());
+  EXPECT_LE(rows.size(), 4u);
+  EXPECT_GE(rows.front(), 117);
+  EXPECT_LE(rows.back(), 123);
+  // Solid at its core: two full-colour rows (two 1 px screen passes would give faint ones).
+  int solid = 0;
+  for (const int y : rows) solid += qGreen(image.pixel(100, y)) < 40 ? 1 : 0;
+  EXPECT_GE(solid, 2);
+}
+
 TEST(TickValues, AreTheMultiplesOfTheStepInTheRangeWithoutMinusZero) {
   const std::vector<double> ticks = tickValues(-1.0 - 1e-9, 1.0 + 1e-9, 0.2);
   ASSERT_EQ(ticks.size(), 11u);

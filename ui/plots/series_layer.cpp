@@ -76,8 +76,13 @@ void SeriesLayer::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWid
   const double sx = area_.width() / (t1_ - t0_);
   const double sy = -area_.height() / (v1_ - v0_);
   const QTransform data(sx, 0, 0, sy, area_.left() - t0_ * sx, area_.top() - v1_ * sy);
+  // The fast look only where a pixel is a pixel: a vector file, or an image drawn scaled (an
+  // export at 2x, a high-DPI screen), gets the series' own pen, which scales with it.
   const QPaintEngine* engine = painter->paintEngine();
-  const bool to_screen = engine != nullptr && engine->type() == QPaintEngine::Raster;
+  const QTransform device = painter->deviceTransform();
+  const bool to_screen = engine != nullptr && engine->type() == QPaintEngine::Raster &&
+                         device.isAffine() && device.m11() == 1.0 && device.m22() == 1.0 &&
+                         device.m12() == 0.0 && device.m21() == 0.0;
   const QTransform base = painter->transform();
   for (const Series& s : series_) {
     if (!s.visible) continue;

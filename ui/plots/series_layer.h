@@ -8,8 +8,9 @@
 // ~2 ms + ~5 ms for 2 400 points, an atan2 per vertex. The live plots change both every
 // frame. On screen this layer maps the points through the painter's transform and draws them
 // with a cosmetic 1 px antialiased pen, twice 0.7 px apart, which looks like the 1.5 px line
-// (smoother) at a tenth of the cost. Into a vector file (SVG, PDF) it draws each piece once
-// with the series' own pen, as Qt Charts did.
+// (smoother) at a tenth of the cost. Into a vector file (SVG, PDF) or a scaled image (a PNG
+// export at 2x, a high-DPI screen) it draws each piece once with the series' own pen, as Qt
+// Charts did.
 #include <vector>
 
 #include <QGraphicsItem>

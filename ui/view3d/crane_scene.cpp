@@ -424,36 +424,33 @@ osg::ref_ptr<osg::Geometry> makeTrailGeometry() {
   return trail;
 }
 
-// The grey translucent look of a stale crane: it overrides the parts' own materials.
-osg::ref_ptr<osg::StateSet> makeStaleState() {
+// A translucent colour over every part below it (its material and blending overridden),
+// drawn depth-sorted in render bin `bin`.
+osg::ref_ptr<osg::StateSet> makeOverrideLook(const osg::Vec4& colour, int bin) {
   osg::ref_ptr<osg::StateSet> state = new osg::StateSet;
   osg::ref_ptr<osg::Material> material = new osg::Material;
-  material->setAmbient(osg::Material::FRONT_AND_BACK, kStale);
-  material->setDiffuse(osg::Material::FRONT_AND_BACK, kStale);
+  material->setAmbient(osg::Material::FRONT_AND_BACK, colour);
+  material->setDiffuse(osg::Material::FRONT_AND_BACK, colour);
   material->setSpecular(osg::Material::FRONT_AND_BACK, osg::Vec4(0, 0, 0, 1));
   const auto override_on = osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE;
   state->setAttributeAndModes(material, override_on);
   state->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA),
                               override_on);
-  state->setRenderBinDetails(10, "DepthSortedBin", osg::StateSet::OVERRIDE_RENDERBIN_DETAILS);
+  state->setRenderBinDetails(bin, "DepthSortedBin", osg::StateSet::OVERRIDE_RENDERBIN_DETAILS);
   return state;
+}
+
+// The grey translucent look of a stale crane: it overrides the parts' own materials.
+osg::ref_ptr<osg::StateSet> makeStaleState() {
+  return makeOverrideLook(kStale, 10);
 }
 
 /// The ghost crane's look: translucent orange (the plots' ghost colour) over every part,
 /// drawn after the opaque crane and without depth writes, so neither hides the other.
 osg::ref_ptr<osg::StateSet> makeGhostState() {
-  const osg::Vec4 ghost(1.0f, 0.5f, 0.05f, 0.35f);
-  osg::ref_ptr<osg::StateSet> state = new osg::StateSet;
-  osg::ref_ptr<osg::Material> material = new osg::Material;
-  material->setAmbient(osg::Material::FRONT_AND_BACK, ghost);
-  material->setDiffuse(osg::Material::FRONT_AND_BACK, ghost);
-  material->setSpecular(osg::Material::FRONT_AND_BACK, osg::Vec4(0, 0, 0, 1));
-  const auto override_on = osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE;
-  state->setAttributeAndModes(material, override_on);
-  state->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA),
-                              override_on);
-  state->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false), override_on);
-  state->setRenderBinDetails(20, "DepthSortedBin", osg::StateSet::OVERRIDE_RENDERBIN_DETAILS);
+  osg::ref_ptr<osg::StateSet> state = makeOverrideLook(osg::Vec4(1.0f, 0.5f, 0.05f, 0.35f), 20);
+  state->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false),
+                              osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
   return state;
 }
 
