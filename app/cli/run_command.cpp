@@ -193,6 +193,8 @@ int report(const RunOptions& o, const app::RuntimeSession& session, LoopState en
                 last.q[kX], target[0], units::degrees(last.q[kTheta]), units::degrees(target[1]));
   out << pos;
   printStatistics(out, status, counters);
+  if (const std::string timing = session.linkTimingText(); !timing.empty())
+    out << o.backend.text() << ": " << timing << "\n";
   const std::string recording_failure = session.recordingFailure();
   if (!o.record_path.empty() && recording_failure.empty())
     out << "recorded: " << o.record_path << " (" << session.recorder().samplesWritten()

@@ -54,6 +54,7 @@ std::string RuntimeSession::backendName() const {
 bool RuntimeSession::launch(std::unique_ptr<HardwareInterface> backend, std::string* error) {
   backend_ = std::move(backend);
   last_counters_ = {};
+  last_link_timing_.clear();
   LoopConfig loop_config = config_.loop;
   loop_config.nominal_params = config_.params;
   experiment_ = config_.loop.experiment;  // the GUI's runs pick theirs at their start
@@ -111,6 +112,10 @@ std::string RuntimeSession::linkText() const {
   return backend_ ? hal::linkDescription(*backend_) : std::string();
 }
 
+std::string RuntimeSession::linkTimingText() const {
+  return backend_ ? hal::linkTimingText(*backend_) : last_link_timing_;
+}
+
 void RuntimeSession::disconnect() {
   if (!loop_) return;
   const LoopState state = loop_->status().state;
@@ -128,6 +133,7 @@ void RuntimeSession::disconnect() {
   last_counters_ = backend_->counters();  // after the ramp; cleanup() may clear them
   loop_->shutdown();                      // drives off at once if the ramp did not finish
   last_status_ = loop_->status();
+  last_link_timing_ = hal::linkTimingText(*backend_);  // with the stop ramp's commands
   std::vector<TelemetrySample> rest;
   drainTelemetry(&rest);
   finishRecording("disconnected");

@@ -89,6 +89,9 @@ class RuntimeSession final : public ui::RuntimeLink {
   /// The link's own description once connected (serial: "connected: device 'NAME' (id
   /// ...)", the device's text escaped); empty for backends without one (the simulator).
   std::string linkText() const;
+  /// The command stream's timing (hal::linkTimingText), of the last backend after
+  /// disconnect(); empty for the simulator.
+  std::string linkTimingText() const;
   /// Restarts the loop's period statistics (benchmarks measure a phase of a run).
   void clearLoopStatistics() {
     if (loop_) loop_->clearStatistics();
@@ -146,6 +149,7 @@ class RuntimeSession final : public ui::RuntimeLink {
   std::string last_recording_;
   long idle_samples_since_run_ = -1;  ///< -1: no run being recorded
   LinkCounters last_counters_;        ///< of the last backend, after disconnect()
+  std::string last_link_timing_;      ///< of the last backend, after disconnect()
   LoopStatus last_status_;            ///< of the last loop, after disconnect() (after the ramp)
   bool recording_enabled_ = true;
   std::string recording_failure_;  ///< sticky until acknowledged

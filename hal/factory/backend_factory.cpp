@@ -1,6 +1,7 @@
 #include "factory/backend_factory.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "factory/backend_uri.h"
 #include "serial/serial_backend.h"
@@ -34,6 +35,20 @@ std::string linkDescription(const HardwareInterface& backend) {
   if (serial == nullptr) return {};
   return serial->linkReason() + (serial->portThreadRealtime() ? "; port thread SCHED_FIFO"
                                                               : "; port thread normal priority");
+}
+
+std::string linkTimingText(const HardwareInterface& backend) {
+  const auto* serial = dynamic_cast<const SerialBackend*>(&backend);
+  if (serial == nullptr) return {};
+  const DurationSummary gaps = serial->commandWriteGaps();
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "%llu commands written by the loop's thread, gaps p50 %.0f us, p99 %.0f us, "
+                "max %.0f us; %llu dropped",
+                static_cast<unsigned long long>(serial->commandsWrittenByLoop()), gaps.p50_us,
+                gaps.p99_us, gaps.max_us,
+                static_cast<unsigned long long>(serial->commandsDropped()));
+  return text;
 }
 
 }  // namespace cranelab::hal

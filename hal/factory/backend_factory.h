@@ -34,4 +34,9 @@ std::unique_ptr<HardwareInterface> makeBackend(const std::string& uri,
 /// text escaped); empty for backends without one.
 std::string linkDescription(const HardwareInterface& backend);
 
+/// A line about the command stream's timing (the serial backend: "59998 commands written
+/// by the loop's thread, gaps p50 1000 us, p99 1019 us, max 2371 us; 0 dropped"); empty for
+/// backends without a stream of their own.
+std::string linkTimingText(const HardwareInterface& backend);
+
 }  // namespace cranelab::hal

@@ -11,6 +11,7 @@
 
 #include "protocol/encoder_scale.h"
 #include "protocol/frames.h"
+#include "runtime/realtime_clock.h"
 #include "serial_port_worker.h"
 
 namespace cranelab {
@@ -43,6 +44,8 @@ HwResult SerialBackend::configure() {
   }
   configured_ = true;
   link_up_ = false;
+  command_write_gaps_.clear();  // this session's stream only
+  last_direct_write_ns_ = 0;
   return HwResult::okay();
 }
 
@@ -149,6 +152,7 @@ void SerialBackend::queueCommand(const ActuatorCommand& command) {
   const QueuedCommand queued{command_sequence_++, protocol::dutyToWire(command.duty[0]),
                              protocol::dutyToWire(command.duty[1])};
   if (writeDirectly(queued)) return;
+  last_direct_write_ns_ = 0;  // the port thread's write is not timed: the series restarts
   // A full ring means the port thread has not run for 64 ms: the command is
   // dropped (counted by the ring) and the device's watchdog takes over.
   if (shared_->commands.push(queued)) shared_->wakeup.signal();
@@ -160,8 +164,10 @@ bool SerialBackend::writeDirectly(const QueuedCommand& c) {
   protocol::WireBuffer wire{};
   const std::size_t n =
       protocol::encodeFrame(protocol::CommandFrame{c.sequence, {c.duty_x, c.duty_theta}}, wire);
+  const std::int64_t now_ns = monotonicNowNs();
   const ssize_t written = ::write(shared_->direct_fd, wire.data(), n);
   if (written == static_cast<ssize_t>(n)) {
+    recordWriteGap(now_ns);
     shared_->frames_sent.fetch_add(1, std::memory_order_relaxed);
     shared_->commands_written_by_loop.fetch_add(1, std::memory_order_relaxed);
     return true;
@@ -175,6 +181,11 @@ bool SerialBackend::writeDirectly(const QueuedCommand& c) {
     return true;
   }
   return false;  // an error: the port thread's write meets it too, and handles it
+}
+
+void SerialBackend::recordWriteGap(std::int64_t now_ns) {
+  if (last_direct_write_ns_ != 0) command_write_gaps_.record(now_ns - last_direct_write_ns_);
+  last_direct_write_ns_ = now_ns;
 }
 
 Vec4 SerialBackend::encoderResolution() const {

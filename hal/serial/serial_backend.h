@@ -25,6 +25,7 @@
 #include <memory>
 #include <string>
 
+#include "runtime/duration_histogram.h"
 #include "runtime/hardware_interface.h"
 #include "serial_backend_config.h"
 #include "serial_link_shared.h"
@@ -68,6 +69,12 @@ class SerialBackend final : public HardwareInterface {
   /// (the rest went through the port thread: before the handshake ended, or while it was
   /// closing the port).
   std::uint64_t commandsWrittenByLoop() const;
+  /// Any thread: the gaps between consecutive commands the loop's thread wrote on the port
+  /// (1 us bins, timed just before each write(2)): the command stream as the host hands it
+  /// to the OS, to compare with the loop's own period and with what the device receives
+  /// (tests/bench/link_load_bench.sh). A command that went through the port thread starts
+  /// a new series; one dropped on a full buffer does not, its gap is the stream's.
+  DurationSummary commandWriteGaps() const { return command_write_gaps_.summary(); }
   /// Any thread: Fault frames from the device, and the code and detail of the last one.
   std::uint64_t faultsReceived() const;
   /// After more than this many seconds without a fresh sensor frame, read() is an error.
@@ -92,6 +99,8 @@ class SerialBackend final : public HardwareInterface {
   /// does not allow it now (not connected, the port thread closing it, an error): then the
   /// port thread sends it.
   bool writeDirectly(const QueuedCommand& command);
+  /// A command written whole at now_ns: its gap since the previous one of the series.
+  void recordWriteGap(std::int64_t now_ns);
   void stopPortThread();
 
   SerialBackendConfig config_;
@@ -101,11 +110,13 @@ class SerialBackend final : public HardwareInterface {
   SerialPortWorker* worker_ = nullptr;  ///< lives on thread_, deleted there
   bool configured_ = false;
   bool active_ = false;
-  std::uint64_t faults_at_activate_ = 0;  ///< faultsReceived() when the drives came on
-  std::uint32_t command_sequence_ = 0;    ///< loop thread
-  bool link_up_ = false;                  ///< loop thread: connected at the last read()
-  double silence_s_ = 0.0;                ///< executed loop time since the last fresh frame
-  double period_s_ = 1.0;                 ///< the loop's period: the smallest dt seen
+  std::uint64_t faults_at_activate_ = 0;   ///< faultsReceived() when the drives came on
+  std::uint32_t command_sequence_ = 0;     ///< loop thread
+  bool link_up_ = false;                   ///< loop thread: connected at the last read()
+  double silence_s_ = 0.0;                 ///< executed loop time since the last fresh frame
+  double period_s_ = 1.0;                  ///< the loop's period: the smallest dt seen
+  DurationHistogram command_write_gaps_;   ///< written by the loop thread (writeDirectly)
+  std::int64_t last_direct_write_ns_ = 0;  ///< loop thread; 0: no series running
 };
 
 }  // namespace cranelab

@@ -47,6 +47,12 @@ rc=$?
 kill -INT "$emu_pid" 2>/dev/null; wait "$emu_pid"
 check "clean link: run exits 0 (got $rc: $(tail -n 1 "$work/clean.out"))" $([ $rc = 0 ]; echo $?)
 check "clean link: ISMC reaches x 0.3 m, theta 135 deg (got $(final clean))" $(near "$(final clean)"; echo $?)
+# The host times its own command writes (docs/serial-protocol.md 7.2): every command the
+# device applied was written by the loop's thread, about 1 ms apart at the median.
+timing=$(sed -n "s/^serial:.*: \([0-9]*\) commands written by the loop's thread, gaps p50 \([0-9]*\) us, .*/\1 \2/p" "$work/clean.out")
+applied=$(python3 -c "import json; print(json.loads(open('$work/clean.emu').read().splitlines()[-1])['commands_applied'])" 2>/dev/null)
+check "clean link: the loop's thread wrote and timed every command the device applied (got '$timing', device applied ${applied:-?})" \
+  $(python3 -c "import sys; w,p=map(int,'$timing'.split()); sys.exit(0 if abs(w-int('$applied'))<=5 and 800<=p<=1200 else 1)" 2>/dev/null; echo $?)
 
 # 2. 5 % corrupted sensor frames. The emulator is stopped as soon as the run ends, so
 #    both count over nearly the same frames (a few may be in flight at either end).

@@ -47,6 +47,7 @@ TEST(BackendFactory, SimIsTheSimulatedCraneOfTheContext) {
   ASSERT_TRUE(backend->configure().ok());
   EXPECT_DOUBLE_EQ(simulated->trueState().q[kX], 0.123);
   EXPECT_EQ(linkDescription(*backend), "");
+  EXPECT_EQ(linkTimingText(*backend), "") << "the simulator has no command stream to time";
 }
 
 TEST(BackendFactory, SerialPathIsASerialBackendWithoutSimulatorExtras) {
@@ -55,6 +56,11 @@ TEST(BackendFactory, SerialPathIsASerialBackendWithoutSimulatorExtras) {
   ASSERT_NE(backend, nullptr) << error;
   EXPECT_EQ(backend->name(), "serial:/dev/ttyACM9");
   EXPECT_EQ(simulatedHardware(backend.get()), nullptr);
+  // Not yet configured: nothing written, nothing timed (a run against a device prints the
+  // figures: tests/e2e/serial_e2e_test.sh).
+  EXPECT_EQ(
+      linkTimingText(*backend),
+      "0 commands written by the loop's thread, gaps p50 0 us, p99 0 us, max 0 us; 0 dropped");
 }
 
 TEST(BackendFactory, TheSerialStaleErrorComesNoEarlierThanTheLoopsSensorTimeout) {

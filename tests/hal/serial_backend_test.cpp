@@ -227,6 +227,13 @@ TEST(SerialBackend, HandshakeThenFramesFlowAndTheTrolleyMoves) {
   // Connected, the loop writes its commands itself (no hop through the port thread's event
   // loop: docs/serial-protocol.md 7.2); none of them was lost on the way.
   EXPECT_GE(backend.commandsWrittenByLoop(), steps.size() - 5);
+  // Each of those writes is timed: a gap between each two consecutive ones, about the
+  // 1 ms period at the median (the tail is this shared machine's, and the benchmark's).
+  const DurationSummary gaps = backend.commandWriteGaps();
+  EXPECT_LE(gaps.count + 1, backend.commandsWrittenByLoop());
+  EXPECT_GE(gaps.count + 10, backend.commandsWrittenByLoop());
+  EXPECT_NEAR(gaps.p50_us, 1000.0, 200.0);
+  EXPECT_GE(gaps.max_us, gaps.p99_us);
 
   // Drives off: no more commands, so the device's watchdog zeroes the PWM.
   ASSERT_TRUE(backend.deactivate().ok());
