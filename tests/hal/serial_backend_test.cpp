@@ -4,6 +4,7 @@
 // that tell these apart (device text escaped, hang-up, no bytes, invalid bytes).
 #include <gtest/gtest.h>
 #include <pty.h>
+#include <sys/resource.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -267,6 +268,13 @@ TEST(SerialBackend, CleanupStopsTheDrivesWithAZeroCommand) {
   EXPECT_EQ(counter(s, "commands_lost"), 0);
 }
 
+/// Times this thread gave up the CPU itself (it waited: for I/O, a lock, a sleep).
+long voluntarySwitches() {
+  rusage usage{};
+  ::getrusage(RUSAGE_THREAD, &usage);
+  return usage.ru_nvcsw;
+}
+
 TEST(SerialBackend, ReadAndWriteReturnWithoutWaiting) {
   EmulatorProcess emulator({"--duration", "10"});
   ASSERT_TRUE(emulator.started());
@@ -274,23 +282,29 @@ TEST(SerialBackend, ReadAndWriteReturnWithoutWaiting) {
   ASSERT_TRUE(backend.configure().ok()) << backend.linkReason();
   ASSERT_TRUE(backend.activate().ok());
   std::vector<double> us;
+  long waits = 0;  // inside read() and write() only, not in the sleep between steps
   auto next = Clock::now();
   for (int k = 0; k < 1000; ++k) {
     SensorFrame frame;
+    const long switches_before = voluntarySwitches();
     const auto t0 = Clock::now();
     const bool ok = backend.read(k * 1e-3, 1e-3, &frame).ok() &&
                     backend.write(k * 1e-3, 1e-3, ActuatorCommand{Vec2(0.1, 0.1)}).ok();
     us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    waits += voluntarySwitches() - switches_before;
     ASSERT_TRUE(ok) << backend.linkReason();
     next += std::chrono::milliseconds(1);
     std::this_thread::sleep_until(next);
   }
   std::sort(us.begin(), us.end());
-  printf("read+write: median %.1f us, p95 %.1f us, max %.1f us\n", us[500], us[950], us.back());
-  // Waiting for I/O or for the port thread would cost hundreds of microseconds at
-  // least; the bounds leave room for preemption on a shared machine.
-  EXPECT_LT(us[500], 50.0);
-  EXPECT_LT(us[950], 500.0);
+  printf("read+write: median %.1f us, p95 %.1f us, max %.1f us; %ld waits\n", us[500], us[950],
+         us.back(), waits);
+  // Not a timing bound (this shared machine preempts any thread now and then: that is an
+  // involuntary switch, not counted): read() and write() never block. Waiting for the port
+  // thread, for I/O or for a lock the port thread holds would put this thread to sleep.
+  EXPECT_EQ(waits, 0);
+  EXPECT_EQ(backend.commandsWrittenByLoop(), 1000u) << "each command written in its step";
+  EXPECT_LT(us[500], 200.0);  // a few syscall-free us, and one write(2)
 }
 
 TEST(SerialBackend, WorksThroughADelayedLink) {
