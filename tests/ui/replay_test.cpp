@@ -11,6 +11,7 @@
 #include <QStringList>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTextDocument>
 #include <cmath>
 
 #include "main_window.h"
@@ -235,6 +236,43 @@ TEST(Replay, ABadFileIsNamedAndTheLiveViewStays) {
   EXPECT_FALSE(b.window.replaying());
   const QString message = b.window.statusBar()->currentMessage();
   EXPECT_TRUE(message.contains("line 2, column 'x'")) << message.toStdString();
+}
+
+/// The overlays' line as the user reads it: the text without its colour spans.
+QString shownText(const ReplayBar& bar) {
+  QTextDocument doc;
+  doc.setHtml(bar.overlaysText());
+  return doc.toPlainText();
+}
+
+TEST(Replay, TheBarNamesEveryOverlaidRunWithinItsWidth) {
+  ReplayBar bar;
+  const QList<QColor> colours{Qt::red, Qt::green, Qt::blue, Qt::cyan, Qt::magenta};
+  const QFontMetrics metrics = bar.fontMetrics();
+  // Short names: whole, each after its number.
+  bar.setOverlays({"a.csv", "b.csv"}, colours);
+  EXPECT_EQ(shownText(bar), "■ 2: a.csv ■ 3: b.csv");
+  // Longer names that do not fit together: elided alike, every run still there.
+  const QStringList medium{"ismc-step-2026-12-16-a.csv", "ismc-step-2026-12-16-b.csv",
+                           "smc-step-2026-12-16-c.csv"};
+  bar.setOverlays(medium, colours);
+  QString shown = shownText(bar);
+  EXPECT_TRUE(shown.contains("…")) << shown.toStdString();
+  for (const char* n : {"■ 2: ", "■ 3: ", "■ 4: "}) EXPECT_TRUE(shown.contains(n)) << n;
+  EXPECT_LE(metrics.horizontalAdvance(shown), 360) << shown.toStdString();
+  // Five runs (six with the replayed one): numbers only rather than names cut to nothing;
+  // before, the fifth and sixth fell off the end of the bar.
+  QStringList five;
+  for (int k = 2; k <= 6; ++k) five << QString("recording-of-the-afternoon-run-%1.csv").arg(k);
+  bar.setOverlays(five, colours);
+  shown = shownText(bar);
+  EXPECT_EQ(shown, "■ 2 ■ 3 ■ 4 ■ 5 ■ 6");
+  EXPECT_LE(metrics.horizontalAdvance(shown), 360);
+  // The tooltip has every name whole, numbered.
+  const QStringList tip = bar.overlaysToolTip().split('\n');
+  ASSERT_EQ(tip.size(), 5);
+  EXPECT_EQ(tip[4], "6: recording-of-the-afternoon-run-6.csv");
+  EXPECT_TRUE(bar.overlaysText().contains(QColor(Qt::magenta).name())) << "in the runs' colours";
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "panels/replay_bar.h"
 
 #include <QComboBox>
+#include <QFontMetrics>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -10,11 +11,44 @@
 #include <QTimer>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace cranelab::ui {
 namespace {
 constexpr double kSpeeds[] = {0.25, 0.5, 1.0, 2.0, 4.0};
-constexpr int kTickMs = 20;  // the clock's step while playing; the frame timer redraws
+constexpr int kTickMs = 20;          // the clock's step while playing; the frame timer redraws
+constexpr int kOverlaysWidth = 360;  // px: the overlays' line never widens the bar beyond it
+
+/// Below this a name elided to its share of the line says nothing ("r…v"): numbers only.
+constexpr int kShortestNamePx = 48;
+
+/// "■ 2: name ■ 3: name …" in the runs' colours, within `width_px`: the names elided alike
+/// when they do not all fit, and only the numbers ("■ 2 ■ 3 …") when even that would not.
+QString overlayLine(const QStringList& names, const QList<QColor>& colours,
+                    const QFontMetrics& metrics, int width_px) {
+  const auto line = [&](int name_px, bool with_names) {
+    QStringList plain, html;
+    for (int i = 0; i < names.size(); ++i) {
+      // name_px < 0: whole (elidedText's width must stay small: it is fixed point inside).
+      const QString shown =
+          name_px < 0 ? names[i] : metrics.elidedText(names[i], Qt::ElideMiddle, name_px);
+      const QString name = with_names ? ": " + shown : QString();
+      plain << QString("■ %1%2").arg(i + 2).arg(name);
+      html << QString("<span style='color:%1'>■ %2%3</span>")
+                  .arg(colours.value(i).name())
+                  .arg(i + 2)
+                  .arg(name.toHtmlEscaped());
+    }
+    return std::pair{metrics.horizontalAdvance(plain.join(" ")), html.join(" ")};
+  };
+  if (const auto full = line(-1, true); full.first <= width_px) return full.second;
+  const auto numbers = line(0, false);
+  const int n = static_cast<int>(names.size());
+  // Each name's share of what the numbers leave ("■ 2" plus ": " and a space).
+  const int share = (width_px - numbers.first - n * metrics.horizontalAdvance(": ")) / n;
+  if (share < kShortestNamePx) return numbers.second;
+  return line(share, true).second;
+}
 }  // namespace
 
 ReplayBar::ReplayBar(QWidget* parent) : QWidget(parent) {
@@ -25,7 +59,7 @@ ReplayBar::ReplayBar(QWidget* parent) : QWidget(parent) {
   title_->setMaximumWidth(280);  // a long file name must not widen the window (elided)
   overlays_ = new QLabel;
   overlays_->setTextFormat(Qt::RichText);
-  overlays_->setMaximumWidth(360);
+  overlays_->setMaximumWidth(kOverlaysWidth);
   play_ = new QPushButton(tr("Play"));
   play_->setCheckable(true);
   slider_ = new QSlider(Qt::Horizontal);
@@ -100,19 +134,19 @@ void ReplayBar::setPlaying(bool on) {
 }
 
 void ReplayBar::setOverlays(const QStringList& names, const QList<QColor>& colours) {
-  QStringList parts;
-  for (int i = 0; i < names.size(); ++i)
-    parts << QString("<span style='color:%1'>■ %2: %3</span>")
-                 .arg(colours.value(i).name())
-                 .arg(i + 2)
-                 .arg(names[i].toHtmlEscaped());
-  overlays_->setText(parts.join(" "));
-  overlays_->setToolTip(names.join("\n"));
+  overlays_->setText(overlayLine(names, colours, overlays_->fontMetrics(), kOverlaysWidth));
+  QStringList numbered;  // the whole names, whatever the line could show
+  for (int i = 0; i < names.size(); ++i) numbered << QString("%1: %2").arg(i + 2).arg(names[i]);
+  overlays_->setToolTip(numbered.join("\n"));
   overlays_->setVisible(!names.isEmpty());
 }
 
 QString ReplayBar::overlaysText() const {
   return overlays_->text();
+}
+
+QString ReplayBar::overlaysToolTip() const {
+  return overlays_->toolTip();
 }
 
 double ReplayBar::speed() const {

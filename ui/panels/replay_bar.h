@@ -28,9 +28,12 @@ class ReplayBar : public QWidget {
   void setTime(double t_s);
   bool playing() const;
   void setPlaying(bool on);
-  /// The runs overlaid (run 2, 3, ...), each named in its colour after the replayed one.
+  /// The runs overlaid (run 2, 3, ...), each named in its colour after the replayed one;
+  /// the names are elided alike when they do not all fit the bar, or left out ("■ 2 ■ 3")
+  /// when even that would not. The tooltip has them whole.
   void setOverlays(const QStringList& names, const QList<QColor>& colours);
-  QString overlaysText() const;
+  QString overlaysText() const;     ///< the line shown (rich text)
+  QString overlaysToolTip() const;  ///< "2: NAME" a line per run, the names whole
   double speed() const;
   void setSpeed(double factor);  ///< one of 0.25, 0.5, 1, 2, 4
 
