@@ -144,6 +144,26 @@ osg::Vec3d toOsg(const Eigen::Vector3d& v) {
   return osg::Vec3d(v.x(), v.y(), v.z());
 }
 
+/// The transforms a pose moves, the crane's and its ghost's alike.
+struct MovingParts {
+  osg::MatrixTransform* slewing;  ///< mast top, jib and everything on it
+  osg::MatrixTransform* trolley;  ///< along the jib
+  osg::MatrixTransform* cable;    ///< a unit cable, scaled to the length
+  osg::MatrixTransform* payload;  ///< a unit payload, scaled to the payload's size
+};
+
+void place(const MovingParts& parts, const CranePose& pose, double payload_size) {
+  parts.slewing->setMatrix(toOsg(pose.jib_rotation, Eigen::Vector3d::Zero()));
+  const double x = pose.jib_rotation.col(0).dot(pose.trolley);
+  parts.trolley->setMatrix(osg::Matrixd::translate(x, 0.0, 0.0));
+  const double length = (pose.payload - pose.trolley).norm();
+  parts.cable->setMatrix(osg::Matrixd::scale(1.0, 1.0, length) *
+                         toOsg(pose.payload_rotation, pose.trolley));
+  const double size = payload_size;  // the payload is a unit cube, scaled
+  parts.payload->setMatrix(osg::Matrixd::scale(size, size, size) *
+                           toOsg(pose.payload_rotation, pose.payload));
+}
+
 // --- Lights: fixed in the world (a key light from above the viewer's side and a weak fill from
 // the opposite side), so that shading stays consistent while the user orbits.
 
@@ -554,14 +574,8 @@ void CraneScene::addGhost() {
 }
 
 void CraneScene::setGhostPose(const CranePose& pose) {
-  ghost_slewing_->setMatrix(toOsg(pose.jib_rotation, Eigen::Vector3d::Zero()));
-  ghost_trolley_->setMatrix(
-      osg::Matrixd::translate(pose.jib_rotation.col(0).dot(pose.trolley), 0.0, 0.0));
-  ghost_cable_->setMatrix(osg::Matrixd::scale(1.0, 1.0, (pose.payload - pose.trolley).norm()) *
-                          toOsg(pose.payload_rotation, pose.trolley));
-  const double size = payload_size_;
-  ghost_payload_->setMatrix(osg::Matrixd::scale(size, size, size) *
-                            toOsg(pose.payload_rotation, pose.payload));
+  place({ghost_slewing_.get(), ghost_trolley_.get(), ghost_cable_.get(), ghost_payload_.get()},
+        pose, payload_size_);
   ghost_->setNodeMask(~0u);
 }
 
@@ -694,16 +708,8 @@ osg::BoundingBox CraneScene::payloadBounds() const {
 
 void CraneScene::setPose(const CranePose& pose) {
   pose_ = pose;
-  slewing_->setMatrix(toOsg(pose.jib_rotation, Eigen::Vector3d::Zero()));
-  const double x = pose.jib_rotation.col(0).dot(pose.trolley);
-  trolley_->setMatrix(osg::Matrixd::translate(x, 0.0, 0.0));
-  const double length = (pose.payload - pose.trolley).norm();
-  cable_->setMatrix(osg::Matrixd::scale(1.0, 1.0, length) *
-                    toOsg(pose.payload_rotation, pose.trolley));
-  const double size = payload_size_;
-  payload_->setMatrix(osg::Matrixd::scale(size, size, size) *
-                      toOsg(pose.payload_rotation, pose.payload));
-  shadow_->setMatrix(osg::Matrixd::scale(size, size, 1.0) *
+  place({slewing_.get(), trolley_.get(), cable_.get(), payload_.get()}, pose, payload_size_);
+  shadow_->setMatrix(osg::Matrixd::scale(payload_size_, payload_size_, 1.0) *
                      osg::Matrixd::translate(pose.payload.x(), pose.payload.y(), 0.0015));
 }
 
