@@ -3,10 +3,13 @@
 // docs/serial-protocol.md over a serial port (or a pty, for cranelab-emulator).
 //
 // Threads. The control loop calls read()/write() every 1 ms from its real-time
-// thread; they never block, allocate or take a lock that I/O holds: read() takes
-// the newest sensor frame from a wait-free triple buffer, write() pushes into a
-// lock-free SPSC ring and pokes an eventfd. A port thread (SerialPortWorker on a
-// QThread) owns the QSerialPort and does all I/O. The lifecycle calls (configure,
+// thread; they never block, allocate or wait for a lock: read() takes the newest
+// sensor frame from a wait-free triple buffer; write(), while connected, writes the
+// command on the port itself (one non-blocking write(2) of the frame, under a mutex it
+// only try_locks), else pushes it into a lock-free SPSC ring and pokes an eventfd. A
+// port thread (SerialPortWorker on a QThread) owns the QSerialPort and does all other
+// I/O: the handshake, heartbeats, reading the sensor frames (docs/serial-protocol.md
+// 7.2 says why the loop does not read). The lifecycle calls (configure,
 // activate, deactivate, cleanup) come from one non-real-time thread, not while the
 // loop runs read()/write(); configure() and cleanup() wait, with a bound, for the
 // port thread. counters(), linkState() and linkReason() are safe from any thread.

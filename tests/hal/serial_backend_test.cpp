@@ -444,7 +444,10 @@ TEST(SerialBackend, ALinkThatTurnsToGarbageHasNoValidFrame) {
   config.stale_timeout_s = 0.3;  // a stall of this shared machine is not the garbage
   SerialBackend backend(config);
   ASSERT_TRUE(backend.configure().ok()) << backend.linkReason();
-  const auto steps = runLoop(backend, 3.0, isError);
+  // The loop writes (zero) commands, as a run does: so the port thread sends no heartbeats,
+  // whose echo, valid, could otherwise arrive between the last sensor frame and the garbage
+  // (then the message rightly counts "1 other frames": seen once in 12 runs under load).
+  const auto steps = runLoop(backend, 3.0, isError, [](double) { return Vec2(0.0, 0.0); });
   ASSERT_TRUE(isError(steps.back()));
   const std::string& reason = steps.back().result.reason;
   EXPECT_EQ(reason.rfind("serial port " + emulator.ptyPath() + ": no valid frame in ", 0), 0u)
