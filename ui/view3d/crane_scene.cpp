@@ -159,8 +159,8 @@ void place(const MovingParts& parts, const CranePose& pose, double payload_size)
   const double length = (pose.payload - pose.trolley).norm();
   parts.cable->setMatrix(osg::Matrixd::scale(1.0, 1.0, length) *
                          toOsg(pose.payload_rotation, pose.trolley));
-  const double size = payload_size;  // the payload is a unit cube, scaled
-  parts.payload->setMatrix(osg::Matrixd::scale(size, size, size) *
+  // The payload is a unit cube, scaled.
+  parts.payload->setMatrix(osg::Matrixd::scale(payload_size, payload_size, payload_size) *
                            toOsg(pose.payload_rotation, pose.payload));
 }
 
